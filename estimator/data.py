@@ -109,6 +109,7 @@ class EstimateResult:
     initial_state: np.ndarray  # (19,) state the filter started from
     initial_p_diag: np.ndarray  # (18,)
     skipped: dict[str, int] = field(default_factory=dict)  # constraints outside validity
+    backend: str = "reference"  # the loop that ran: "reference" (numpy) or "fast" (compiled)
 
     @property
     def lla(self) -> np.ndarray:

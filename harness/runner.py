@@ -149,7 +149,7 @@ def estimate_and_evaluate(prep: PreparedRun, truth: pd.DataFrame, seed: int,
                        seed=seed, duration_s=float(truth["t"].iloc[-1]), timing=None,
                        gates=sc.gates)
     metrics["estimator"] = {
-        "backend": prep.ekf.backend,
+        "backend": result.backend,  # the loop that ran (a "fast" config may fall back)
         "skipped_constraints": {k: int(v) for k, v in result.skipped.items()},
         "resets": int(len(result.reset_t)),
         "reset_reasons": sorted({str(r) for r in result.reset_reason}),

@@ -522,3 +522,5 @@ def test_backend_choice_and_fallback(kinematic):
     ref = run_filter(data, dataclasses.replace(config, backend="reference"))
     out = run_filter(data, config)
     assert np.array_equal(out.state, ref.state) and np.array_equal(out.p_diag, ref.p_diag)
+    assert out.backend == ref.backend == "reference"  # the result says which loop ran
+    assert run_filter(data, EkfConfig()).backend == "fast"

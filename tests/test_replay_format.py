@@ -238,6 +238,9 @@ def _shift_time(log):
     (None, ["--format", "ulg"], "unknown log format 'ulg'"),
     (None, ["--aircraft", "no_such_plane"], "unknown aircraft 'no_such_plane'"),
     (None, ["--from-s", "50", "--to-s", "40"], "--from-s 50 must be before --to-s 40"),
+    (None, ["--set", "wind_density=1"], "--set: expected SECTION.KEY=VALUE"),
+    (None, ["--set", "process.wind_densty=1"], "estimator.process.wind_densty"),
+    (None, ["--set", "process.wind_density=-1"], "wind_density must be non-negative"),
 ])
 def test_cli_bad_input_gives_status_2_and_one_line(tmp_path, capsys, breaker, args, expected):
     folder = _csv_log(tmp_path, breaker)

@@ -103,7 +103,7 @@ def test_flight75_air_angles_against_the_probe_with_lift(with_lift):
 
 @needs_flight75
 def test_flight75_air_angles_without_lift_reported(without_lift):
-    """Without the lift model: SSA meets its target; AoA is reported (it does not: 6°)."""
+    """Without the lift model: SSA meets its target; AoA is reported (it does not: 7°)."""
     prepared, _, m = without_lift
     base_aoa, base_ssa = _naive_baseline(prepared)
     _print("without lift", m)
@@ -112,13 +112,22 @@ def test_flight75_air_angles_without_lift_reported(without_lift):
 
 
 @needs_flight75
-@pytest.mark.xfail(strict=True, reason="with the lift model roll/pitch are 1.6/1.5 deg RMS vs "
-                   "the onboard EKF (target 1.5); see docs/replay.md")
 def test_flight75_roll_pitch_against_onboard_ekf_with_lift(with_lift):
     _, _, m = with_lift
     _print("with lift", m)
     e = m["reference_nav"]
     assert e["roll"]["rmse_deg"] <= 1.5 and e["pitch"]["rmse_deg"] <= 1.5
+
+
+@needs_flight75
+@pytest.mark.parametrize("variant", ["with_lift", "without_lift"])
+def test_flight75_pitot_innovations_are_consistent(variant, request):
+    """The criterion Thor's wind_density was chosen by (aircraft/thor/README.md): the pitot's
+    mean NIS within 25 % of 1, its expected value. It uses no reference signal."""
+    _, _, m = request.getfixturevalue(variant)
+    nis = m["fusion"]["dynamic"]["nis_mean"]
+    print(f"{variant}: dynamic-pressure NIS mean {nis:.2f}")
+    assert 0.75 <= nis <= 1.25
 
 
 @needs_flight75

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import numpy as np
@@ -158,7 +159,7 @@ def test_replay_log_convert_only_crops_to_airborne(tmp_path, raw):
 def test_replay_log_runs_the_estimator(tmp_path):
     out = tmp_path / "run"
     argv = [str(FLIGHT75), "--aircraft", "thor", "--out", str(out), "--quiet",
-            "--from-s", "250", "--to-s", "310"]
+            "--from-s", "250", "--to-s", "310", "--set", "process.wind_density=0.8"]
     assert replay_main(argv) == 0
     est = pd.read_parquet(out / "estimates.parquet")
     fusion = pd.read_parquet(out / "fusion.parquet")
@@ -168,3 +169,6 @@ def test_replay_log_runs_the_estimator(tmp_path):
         assert col in est and np.isfinite(est[col]).all()
     assert set(fusion["sensor"]) >= {"gps", "static", "dynamic"}
     assert (out / "covariance.parquet").is_file() and (out / "replay.json").is_file()
+    summary = json.loads((out / "replay.json").read_text())
+    assert summary["estimator_overrides"]["process"]["wind_density"] == 0.8
+    assert summary["estimator_backend"] in ("reference", "fast")

@@ -144,5 +144,5 @@ def run_filter_fast(data: SensorData, config: EkfConfig, *,
         tas_sigma_mps=out_air_sig[:, 2], cov_t=cov_t, cov_pva=cov_pva, fusion=fusion,
         reset_t=np.concatenate([pre_t, reset_t[:n_reset]]), reset_reason=reasons,
         initial_state=x0, initial_p_diag=np.diag(p0).copy(),
-        skipped={"side_force": int(skip_side), "polar": int(skip_polar)},
+        skipped={"side_force": int(skip_side), "polar": int(skip_polar)}, backend="fast",
     )

@@ -21,7 +21,7 @@ from harness.replay.folder import write_log_folder
 from harness.replay.load import FORMATS, load_log
 from harness.replay.log import RecordedLog
 from harness.replay.run import PreparedReplay, prepare_start, run_replay, write_replay_outputs
-from harness.replay.settings import replay_settings
+from harness.replay.settings import parse_overrides, replay_settings
 from harness.replay.validate import clean_log
 
 PROG = "replay-log"
@@ -58,6 +58,10 @@ def build_parser() -> argparse.ArgumentParser:
                         "(default: the aircraft's replay setting, see estimator.yaml)")
     p.add_argument("--lift", choices=("on", "off"), default=None,
                    help="switch the lift-model constraint on or off (default: estimator.yaml)")
+    p.add_argument("--set", dest="overrides", action="append", default=[],
+                   metavar="SECTION.KEY=VALUE",
+                   help="override one EkfConfig value for this run, e.g. "
+                        "process.wind_density=1.0 (repeatable; after estimator.yaml)")
     p.add_argument("--no-plots", action="store_true", help="do not write the figures")
     p.add_argument("--convert-only", action="store_true",
                    help="only write the validated, cropped log (recorded-log folder) to --out")
@@ -108,7 +112,8 @@ def _prepare(args: argparse.Namespace) -> tuple[RecordedLog, RecordedLog, list[s
 def _run_estimator(full: RecordedLog, log: RecordedLog, args: argparse.Namespace,
                    stage: Path, notes: list[str]) -> tuple[dict, dict]:
     use_lift = None if args.lift is None else args.lift == "on"
-    config, settings, merged = replay_settings(args.aircraft, use_lift=use_lift)
+    config, settings, merged = replay_settings(args.aircraft, use_lift=use_lift,
+                                               extra=parse_overrides(args.overrides))
     prepared: PreparedReplay = prepare_start(full, log, settings,
                                              dynamic_offset_pa=args.dynamic_offset_pa)
     notes.extend(prepared.notes)
@@ -118,7 +123,8 @@ def _run_estimator(full: RecordedLog, log: RecordedLog, args: argparse.Namespace
     wall = time.perf_counter() - t_start
     metrics = write_replay_outputs(stage, prepared, run, plots=not args.no_plots)
     fused = {str(k): float(v) for k, v in run.fusion.groupby("sensor")["fused"].mean().items()}
-    summary = {"estimator_wall_s": round(wall, 3), "fused_fraction": fused,
+    summary = {"estimator_wall_s": round(wall, 3), "estimator_backend": run.result.backend,
+               "fused_fraction": fused,
                "aircraft_constants": dataclasses.asdict(config.aircraft),
                "estimator_overrides": merged, "replay_settings": settings.model_dump(),
                "start_s": prepared.log.time_span()[0],
@@ -159,7 +165,8 @@ def main(argv: list[str] | None = None) -> int:
             raise InputError("--dynamic-offset-pa: must be a finite number")
         if not args.convert_only:
             aircraft_constants(args.aircraft)  # unknown aircraft: fail before any work
-            replay_settings(args.aircraft)  # a broken estimator.yaml: also before any work
+            # a broken estimator.yaml or --set: also before any work
+            replay_settings(args.aircraft, extra=parse_overrides(args.overrides))
         full, log, notes = _prepare(args)
         metrics: dict = {}
         out = args.out if args.out is not None else REPORTS_ROOT / args.log.stem

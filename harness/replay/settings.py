@@ -12,9 +12,11 @@ estimator here, so its lift-model constraint uses the published model.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any, Literal
 
+import yaml
 from pydantic import BaseModel, ConfigDict, ValidationError
 
 from estimator import EkfConfig
@@ -58,10 +60,12 @@ def _read(info: AircraftInfo) -> dict[str, Any]:
     return raw
 
 
-def replay_settings(name: str, *, use_lift: bool | None = None
+def replay_settings(name: str, *, use_lift: bool | None = None,
+                    extra: Mapping[str, Any] | None = None,
                     ) -> tuple[EkfConfig, ReplaySettings, dict[str, Any]]:
-    """EkfConfig (defaults ← constants.yaml ← estimator.yaml ← use_lift), the replay
-    settings, and the merged estimator overrides as plain values (for replay.json)."""
+    """EkfConfig (defaults ← constants.yaml ← estimator.yaml ← use_lift ← extra, e.g. the
+    command line's --set), the replay settings, and the merged estimator overrides as plain
+    values (for replay.json)."""
     info = load_aircraft(name)
     raw = _read(info)
     path = info.directory / SETTINGS_FILE
@@ -69,7 +73,9 @@ def replay_settings(name: str, *, use_lift: bool | None = None
     overrides = deep_merge({"aircraft": lift}, raw.get("estimator") or {})
     if use_lift is not None:
         overrides = deep_merge(overrides, {"aircraft": {"use_lift": use_lift}})
-    config = ekf_config(info, overrides, source=str(path))
+    if extra:
+        overrides = deep_merge(overrides, extra)
+    config = ekf_config(info, overrides, source=str(path) if not extra else f"{path} + --set")
     try:
         settings = ReplaySettings.model_validate(raw.get("replay") or {})
     except ValidationError as err:
@@ -80,3 +86,30 @@ def replay_settings(name: str, *, use_lift: bool | None = None
 
 def settings_path(name: str) -> Path:
     return load_aircraft(name).directory / SETTINGS_FILE
+
+
+def parse_overrides(items: list[str]) -> dict[str, Any]:
+    """`SECTION.KEY=VALUE` strings (the --set option) as a nested estimator override;
+    VALUE is read as a YAML scalar (1.0, true, energy). Unknown keys are caught later by
+    the EkfConfig validation, with the key's name."""
+    out: dict[str, Any] = {}
+    for item in items:
+        key, sep, text = item.partition("=")
+        parts = key.strip().split(".")
+        if not sep or len(parts) < 2 or not all(parts) or not text.strip():
+            raise InputError(f"--set: expected SECTION.KEY=VALUE (e.g. "
+                             f"process.wind_density=1.0), got '{item}'")
+        try:
+            value = yaml.safe_load(text)
+        except yaml.YAMLError:
+            raise InputError(f"--set {key}: cannot read the value '{text}'") from None
+        if isinstance(value, (dict, list)) or value is None:
+            raise InputError(f"--set {key}: the value must be a number, true/false or a word, "
+                             f"got '{text}'")
+        node = out
+        for part in parts[:-1]:
+            node = node.setdefault(part, {})
+            if not isinstance(node, dict):
+                raise InputError(f"--set {key}: '{part}' was already set to a value")
+        node[parts[-1]] = value
+    return out
