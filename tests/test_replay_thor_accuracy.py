@@ -85,9 +85,26 @@ def test_flight75_runs_without_divergence_or_rejection_storms(variant, request):
     prepared, run, m = request.getfixturevalue(variant)
     _print(variant, m)
     assert run.result.reset_t.size == 0
-    for sensor in ("gps", "static", "dynamic"):
+    assert len(run.result.fusion.health.event) == 0  # the health monitor blocked nothing
+    late = run.fusion[run.fusion["t"] >= run.estimates["t"].iloc[0] + SETTLE_S]
+    assert {"gps", "static", "dynamic"} <= set(late["sensor"])
+    for sensor, rows in late.groupby("sensor"):
+        worst = _worst_rejected_fraction(rows, 5.0)
+        print(f"  {sensor}: worst 5 s rejected fraction {worst:.3f}")
         assert m["fusion"][sensor]["rejected_fraction"] < 0.05, sensor
+        assert worst < 0.5, sensor  # a storm: most of a sensor's updates rejected for 5 s
     assert np.all(np.isfinite(run.estimates["aoa_rad"]))
+
+
+def _worst_rejected_fraction(rows, window_s: float) -> float:
+    """The largest fraction of rejected updates in any window_s (windows every 0.5 s)."""
+    t = rows["t"].to_numpy(float)
+    rejected = ~rows["fused"].to_numpy(bool)
+    starts = np.arange(t[0], max(t[0], t[-1] - window_s) + 0.5, 0.5)
+    lo, hi = np.searchsorted(t, starts), np.searchsorted(t, starts + window_s)
+    counts = np.cumsum(np.concatenate([[0], rejected]))
+    n = hi - lo
+    return float(np.max((counts[hi] - counts[lo])[n > 0] / n[n > 0]))
 
 
 @needs_flight75
