@@ -11,6 +11,7 @@ import yaml
 ROOT = Path(__file__).resolve().parent.parent
 SCENARIOS = ROOT / "scenarios"
 SHARED_DATA = ROOT.parent / "shared" / "data"
+FLIGHT75 = SHARED_DATA / "umn_thor_flight75_2012-10-10.mat"  # the real UMN Thor log
 
 
 @pytest.fixture

@@ -15,7 +15,7 @@ import math
 
 import numpy as np
 import pytest
-from conftest import SCENARIOS
+from conftest import FLIGHT75, SCENARIOS
 from kinematic_flight import fly as fly_kinematic
 from kinematic_flight import sensors as kinematic_sensors
 
@@ -35,6 +35,7 @@ from estimator import (
     state,
     update,
 )
+from estimator import fast as fast_path
 from estimator import filter as ref_filter
 from estimator.fast import kernels_math as km
 from estimator.fast import kernels_measure as kz
@@ -208,6 +209,12 @@ def test_measurement_residual_kernels():
         close(kz.energy_polar_residual(x, load, accel, g, *polar, c, va, jac, h), z_ref)
         close(h, h_ref)
         close(kz.sink(*polar, va[0], x[2], load), steady.sink(va[0], x[2], load))
+        lift_ac = dataclasses.replace(ac, use_lift=True, c_l0=0.3, c_l_alpha_per_rad=5.5)
+        lift = measurements.LiftModel(lift_ac)
+        z_ref, h_ref = lift.residual(x, accel[2])
+        close(kz.lift_residual(x, accel[2], lift.k, lift.c_l0, lift.c_la, c, va, jac, h), z_ref)
+        close(h, h_ref)
+        close(kz.lift_noise_var(x, 0.5, 0.03, lift.k), lift.noise_var(x, 0.5, 0.03))
 
 
 def test_air_data_kernels():
@@ -447,16 +454,28 @@ def _variant(name: str) -> EkfConfig:
         "no_constraints_no_gps": EkfConfig(aircraft=AircraftConstants(use_polar=False,
                                                                       use_side_force=False),
                                            use_gps=False),
+        # the lift model alone and with the other constraints (a glider-like lift curve)
+        "lift_only": EkfConfig(aircraft=AircraftConstants(
+            use_polar=False, use_side_force=False, use_lift=True, c_l0=0.3,
+            c_l_alpha_per_rad=5.5)),
+        "lift_and_all": EkfConfig(aircraft=AircraftConstants(use_lift=True, c_l0=0.3,
+                                                             c_l_alpha_per_rad=5.5)),
     }[name]
 
 
 @pytest.mark.parametrize("name", ["flat_steady", "normal_gravity", "no_gating",
-                                  "static_stream_constraints", "no_constraints_no_gps"])
+                                  "static_stream_constraints", "no_constraints_no_gps",
+                                  "lift_only", "lift_and_all"])
 def test_fast_loop_equals_reference_on_config_branches(kinematic, name):
     f, data = kinematic
     config = _variant(name)
     start = InitialState(lla=f.lla[0], vel_ned_mps=f.vel_ned[0], q_nb=f.q_nb[0])
     ref = run_filter(data, dataclasses.replace(config, backend="reference"), initial=start)
+    if config.aircraft.use_lift:  # the lift block ran: fused rows, and where it was skipped
+        lift_rows = ref.fusion.sensor == "lift"
+        print(f"{name}: {lift_rows.sum()} lift updates, {ref.fusion.fused[lift_rows].mean():.3f} "
+              f"fused, skipped {ref.skipped.get('lift', 0)}")
+        assert lift_rows.sum() > 1000
     assert_equivalent(ref, run_filter_fast(data, config, initial=start))
 
 
@@ -508,19 +527,48 @@ def test_fault_handling_matches(kinematic):
 
 
 # ------------------------------------------------------------------ dispatch
-def test_backend_choice_and_fallback(kinematic):
+def test_backend_choice_and_fallback(kinematic, monkeypatch):
     f, data = kinematic
     with pytest.raises(ValueError, match="EkfConfig.backend must be") as info:
         EkfConfig(backend="numba")
     assert "\n" not in str(info.value)
     assert EkfConfig().backend == "fast"
-    # a feature the compiled loop does not mirror runs the reference loop instead
-    lift = dataclasses.replace(AircraftConstants(), use_lift=True, c_l0=0.3,
-                               c_l_alpha_per_rad=5.5)
-    config = EkfConfig(aircraft=lift)
+    # a filter.py the compiled loop does not mirror (its fingerprint changed) runs the
+    # reference loop instead
+    config = EkfConfig()
+    assert not unsupported(data, config)
+    monkeypatch.setattr(fast_path, "MIRRORED_FILTER_SHA256", "0" * 64)
     assert unsupported(data, config)
     ref = run_filter(data, dataclasses.replace(config, backend="reference"))
     out = run_filter(data, config)
     assert np.array_equal(out.state, ref.state) and np.array_equal(out.p_diag, ref.p_diag)
     assert out.backend == ref.backend == "reference"  # the result says which loop ran
+    monkeypatch.undo()
     assert run_filter(data, EkfConfig()).backend == "fast"
+
+
+@pytest.mark.skipif(not FLIGHT75.is_file(), reason=f"real flight data not present: {FLIGHT75}")
+def test_fast_loop_equals_reference_on_thor_flight75_with_lift():
+    """The real log with the lift model: fused, gate-rejected and skipped lift updates."""
+    from harness.replay.convert import log_to_sensor_data
+    from harness.replay.crop import airborne_window, crop_log
+    from harness.replay.load import load_log
+    from harness.replay.run import prepare_start
+    from harness.replay.settings import replay_settings
+    from harness.replay.validate import clean_log
+
+    full, _ = clean_log(load_log(FLIGHT75, None, aircraft="thor"))
+    window, _ = clean_log(crop_log(full, *airborne_window(full)))
+    config, settings, _ = replay_settings("thor", use_lift=True)
+    prepared = prepare_start(full, window, settings)
+    data = log_to_sensor_data(prepared.log, dynamic_offset_pa=prepared.dynamic_offset_pa,
+                              static_offset_pa=prepared.static_offset_pa)
+    assert config.aircraft.use_lift and not unsupported(data, config)
+    ref = run_filter(data, dataclasses.replace(config, backend="reference"))
+    fast = run_filter(data, config)
+    lift_rows = ref.fusion.sensor == "lift"
+    print(f"flight 75: {lift_rows.sum()} lift updates, {(~ref.fusion.fused[lift_rows]).sum()} "
+          f"rejected, skipped {ref.skipped.get('lift', 0)}")
+    assert (~ref.fusion.fused[lift_rows]).sum() > 0 and ref.skipped.get("lift", 0) > 0
+    assert fast.backend == "fast"
+    assert_equivalent(ref, fast)

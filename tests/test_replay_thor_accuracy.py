@@ -7,6 +7,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import FLIGHT75
 
 from estimator import run_filter
 from harness.estimation import sensor_data
@@ -21,7 +22,6 @@ from harness.replay.run import prepare_start, run_replay
 from harness.replay.settings import replay_settings
 from harness.replay.validate import clean_log
 
-FLIGHT75 = Path("/work/shared/data/umn_thor_flight75_2012-10-10.mat")
 SETTLE_S = 30.0
 needs_flight75 = pytest.mark.skipif(not FLIGHT75.is_file(), reason="flight 75 data not present")
 

@@ -3,12 +3,12 @@
 from __future__ import annotations
 
 import json
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
 import scipy.io
+from conftest import FLIGHT75
 
 from estimator import SensorData
 from harness.cli.replay_log import main as replay_main
@@ -22,8 +22,6 @@ from harness.replay import (
 )
 from harness.replay.convert import aircraft_constants, log_to_sensor_data
 
-DATA = Path(__file__).resolve().parents[1].parent / "shared" / "data"
-FLIGHT75 = DATA / "umn_thor_flight75_2012-10-10.mat"
 pytestmark = pytest.mark.skipif(not FLIGHT75.is_file(),
                                 reason=f"real flight data not present: {FLIGHT75}")
 G = 9.81

@@ -40,8 +40,6 @@ def unsupported(data: SensorData, config: EkfConfig) -> list[str]:
                        "mirrored them")
     if importlib.util.find_spec("numba") is None:
         reasons.append("numba is not installed")
-    if getattr(config.aircraft, "use_lift", False):
-        reasons.append("aircraft.use_lift (lift-model constraint) is not compiled")
     return reasons
 
 

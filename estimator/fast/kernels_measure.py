@@ -2,7 +2,7 @@
 
 Each ``*_residual`` writes H (d h / d δx, 18) into ``h`` and returns the innovation
 z = y - h(x), mirroring the ``residual`` methods of estimator/measurements.py
-(GPS, static, dynamic, side force, steady and energy polar) and estimator/airdata.py.
+(GPS, static, dynamic, side force, lift model, steady and energy polar) and estimator/airdata.py.
 """
 
 import math
@@ -98,6 +98,37 @@ def side_force_residual(x, accel_y, k_side, c, va, jac, h):
     h[2] = -k_side * 0.5 * ddensity_dh(x[2]) * v2 * beta
     h[16] += 1.0
     return accel_y - pred
+
+
+@njit(**JIT)
+def lift_residual(x, accel_z, k_lift, c_l0, c_la, c, va, jac, h):
+    """Lift-model constraint (measurements.LiftModel) in normal specific force; c, va, jac
+    as in side_force_residual."""
+    vx, vy, vz = va[0], va[1], va[2]
+    v2 = vx * vx + vy * vy + vz * vz
+    vxz2 = vx * vx + vz * vz
+    c_l = c_l0 + c_la * math.atan2(vz, vx)
+    rho = density(x[2])
+    pred = x[18] - k_lift * 0.5 * rho * v2 * c_l
+    # d(½ρ V² C_L)/d va = ½ρ (2 C_L va + V² C_Lα dα/dva), dα/dva = (−vz, 0, vx) / (vx²+vz²)
+    g0 = (2.0 * c_l) * vx - v2 * c_la * vz / vxz2
+    g1 = (2.0 * c_l) * vy
+    g2 = (2.0 * c_l) * vz + v2 * c_la * vx / vxz2
+    air_velocity_jacobian_into(va, c, jac)
+    s = -k_lift * 0.5 * rho
+    for j in range(18):
+        h[j] = s * (g0 * jac[0, j] + g1 * jac[1, j] + g2 * jac[2, j])
+    h[2] = k_lift * 0.5 * ddensity_dh(x[2]) * v2 * c_l
+    h[17] += 1.0
+    return accel_z - pred
+
+
+@njit(**JIT)
+def lift_noise_var(x, sigma_a, sigma_cl, k_lift):
+    """measurements.LiftModel.noise_var: σ_a² + (σ_CL p_d S / m)²."""
+    va0, va1, va2 = x[3] - x[10], x[4] - x[11], x[5] - x[12]
+    s_cl = sigma_cl * k_lift * 0.5 * density(x[2]) * (va0 * va0 + va1 * va1 + va2 * va2)
+    return sigma_a * sigma_a + s_cl * s_cl
 
 
 @njit(**JIT)

@@ -19,6 +19,8 @@ from .kernels_measure import (
     dynamic_residual,
     energy_polar_residual,
     gps_residual_into,
+    lift_noise_var,
+    lift_residual,
     side_force_residual,
     static_residual,
     steady_polar_residual,
@@ -58,6 +60,8 @@ LoopConfig = namedtuple("LoopConfig", [
     "monitor", "hm_window", "hm_fail_fraction", "hm_stuck_tolerance", "hm_probation",
     "static_stuck_s", "dynamic_stuck_s", "gps_reset_s", "q_hold_att", "q_hold_vel",
     "pd_per_lift_force",
+    "use_lift", "k_lift", "c_l0", "c_la", "lift_sigma_a", "lift_sigma_cl", "gate_lift",
+    "lift_min_aoa", "lift_max_aoa", "code_lift",
 ])
 
 
@@ -88,7 +92,8 @@ def run_loop(cfg, imu_t, gyro, accel, x0, p0, step_t, step_src, step_cur, step_r
              out_state, out_pdiag, out_air, out_air_sig, cov_t, cov_pva,
              lt, lcode, linn, lvar, lnis, lratio, lfused, lreason, reset_t, reset_code,
              ht, hcode, hevent, hreason):
-    """Run the filter; returns (log rows, resets, health events, skipped side force, polar).
+    """Run the filter; returns (log rows, resets, health events, skipped side force,
+    polar, lift).
 
     Steps as filter._propagation_steps (one per IMU sample, sub-steps inside IMU gaps);
     health (2 x 7) holds the static and dynamic monitor rows (health.health_init).
@@ -133,6 +138,7 @@ def run_loop(cfg, imu_t, gyro, accel, x0, p0, step_t, step_src, step_cur, step_r
     n_health = 0
     skip_side = 0
     skip_polar = 0
+    skip_lift = 0
     ev = 0
     gps_fail_since = math.nan
     normal, g_const, tau, rotating = cfg.normal_gravity, cfg.g_const, cfg.tau, cfg.rotating
@@ -252,7 +258,8 @@ def run_loop(cfg, imu_t, gyro, accel, x0, p0, step_t, step_src, step_cur, step_r
                         n_health += 1
             if fused:
                 n_reset = _accept(x, p, x_new, p_new, te, reset_t, reset_code, n_reset)
-            if code != cfg.constraint_stream or not (cfg.use_side or cfg.use_polar):
+            if code != cfg.constraint_stream or not (cfg.use_side or cfg.use_polar
+                                                     or cfg.use_lift):
                 continue
             # aerodynamic constraints (eqs. 11, 12), only near steady flight; the checks
             # use the state before the side-force update, the models the current state
@@ -262,6 +269,19 @@ def run_loop(cfg, imu_t, gyro, accel, x0, p0, step_t, step_src, step_cur, step_r
             g_now = gravity(normal, g_const, x[0], x[2])[0]
             load = -(accel[k, 2] - x[18]) / g_now
             steady = tas >= cfg.min_tas and abs(load - 1.0) <= cfg.max_load_dev
+            if cfg.use_lift:  # filter.py "lift-model constraint" block
+                if tas >= cfg.min_tas and cfg.lift_min_aoa <= aoa <= cfg.lift_max_aoa:
+                    dcm_into(x[6:10], c)
+                    body_air_velocity_into(x, c, va)
+                    z = lift_residual(x, accel[k, 2], cfg.k_lift, cfg.c_l0, cfg.c_la, c, va,
+                                      jac, h)
+                    r_lift = lift_noise_var(x, cfg.lift_sigma_a, cfg.lift_sigma_cl, cfg.k_lift)
+                    n_log, n_reset = _fuse_constraint(
+                        x, p, z, h, r_lift, cfg.gate_lift, cfg.code_lift, te, x_new, p_new, ph,
+                        dx, qa, qb, tmp, lt, lcode, linn, lvar, lnis, lratio, lfused, lreason,
+                        n_log, reset_t, reset_code, n_reset)
+                else:
+                    skip_lift += 1
             if cfg.use_side:
                 if steady and abs(ssa) <= cfg.max_ssa:
                     dcm_into(x[6:10], c)
@@ -269,14 +289,10 @@ def run_loop(cfg, imu_t, gyro, accel, x0, p0, step_t, step_src, step_cur, step_r
                     z = side_force_residual(x, accel[k, 1], cfg.k_side, c, va, jac, h)
                     sp = cfg.side_k_roll * (gyro[k, 0] - x[13])
                     sr = cfg.side_k_yaw * (gyro[k, 2] - x[15])
-                    s, nis, fused = scalar_update_into(
-                        x, p, z, h, cfg.side_r + sp * sp + sr * sr, cfg.gate_side, x_new,
-                        p_new, ph, dx, qa, qb, tmp)
-                    n_log = _log(lt, lcode, linn, lvar, lnis, lratio, lfused, lreason, n_log, te,
-                                 cfg.code_side, z, s, nis, cfg.gate_side, fused)
-                    if fused:
-                        n_reset = _accept(x, p, x_new, p_new, te, reset_t, reset_code,
-                                          n_reset)
+                    n_log, n_reset = _fuse_constraint(
+                        x, p, z, h, cfg.side_r + sp * sp + sr * sr, cfg.gate_side,
+                        cfg.code_side, te, x_new, p_new, ph, dx, qa, qb, tmp, lt, lcode, linn,
+                        lvar, lnis, lratio, lfused, lreason, n_log, reset_t, reset_code, n_reset)
                 else:
                     skip_side += 1
             if cfg.use_polar:
@@ -314,13 +330,10 @@ def run_loop(cfg, imu_t, gyro, accel, x0, p0, step_t, step_src, step_cur, step_r
                     if cfg.monitor and health[1, HS_BLOCKED] != 0.0:
                         # pitot blocked: TAS as a consider term (filter._tas_consider)
                         r_polar += _tas_consider(h, p, x, tas)
-                    s, nis, fused = scalar_update_into(x, p, z, h, r_polar, cfg.gate_polar,
-                                                       x_new, p_new, ph, dx, qa, qb, tmp)
-                    n_log = _log(lt, lcode, linn, lvar, lnis, lratio, lfused, lreason, n_log, te,
-                                 cfg.code_polar, z, s, nis, cfg.gate_polar, fused)
-                    if fused:
-                        n_reset = _accept(x, p, x_new, p_new, te, reset_t, reset_code,
-                                          n_reset)
+                    n_log, n_reset = _fuse_constraint(
+                        x, p, z, h, r_polar, cfg.gate_polar, cfg.code_polar, te, x_new, p_new,
+                        ph, dx, qa, qb, tmp, lt, lcode, linn, lvar, lnis, lratio, lfused,
+                        lreason, n_log, reset_t, reset_code, n_reset)
                 else:
                     skip_polar += 1
 
@@ -347,7 +360,21 @@ def run_loop(cfg, imu_t, gyro, accel, x0, p0, step_t, step_src, step_cur, step_r
             j = k // cfg.dec
             cov_t[j] = t_k
             cov_pva[j] = p[0:9, 0:9]
-    return n_log, n_reset, n_health, skip_side, skip_polar
+    return n_log, n_reset, n_health, skip_side, skip_polar, skip_lift
+
+
+@njit(**JIT)
+def _fuse_constraint(x, p, z, h, r, gate, code, te, x_new, p_new, ph, dx, qa, qb, tmp,
+                     lt, lcode, linn, lvar, lnis, lratio, lfused, lreason, n_log,
+                     reset_t, reset_code, n_reset):
+    """One gated scalar constraint update, logged and accepted as in filter.py; returns
+    (n_log, n_reset)."""
+    s, nis, fused = scalar_update_into(x, p, z, h, r, gate, x_new, p_new, ph, dx, qa, qb, tmp)
+    n_log = _log(lt, lcode, linn, lvar, lnis, lratio, lfused, lreason, n_log, te, code, z, s,
+                 nis, gate, fused)
+    if fused:
+        n_reset = _accept(x, p, x_new, p_new, te, reset_t, reset_code, n_reset)
+    return n_log, n_reset
 
 
 @njit(**JIT)

@@ -12,6 +12,7 @@ from ..config import EkfConfig
 from ..data import EstimateResult, InitialState, SensorData
 from ..health import EVENTS, REASONS, health_init
 from ..initialisation import initial_state
+from ..measurements import LiftModel
 from ..process import discrete_noise_diag
 from ..records import REJECT_REASONS, SENSOR_CODE, SENSORS, FusionRecords, HealthEvents
 from .loop import EV_DYNAMIC, EV_STATIC, RESET_REASONS, LoopConfig, run_loop
@@ -61,6 +62,12 @@ def loop_config(data: SensorData, config: EkfConfig) -> LoopConfig:
         q_hold_att=float(hm.imu_hold_gyro_density**2),
         q_hold_vel=float(hm.imu_hold_accel_density**2),
         pd_per_lift_force=float(_pd_per_lift_force(config)),
+        use_lift=bool(ac.use_lift), k_lift=float(ac.wing_area_m2 / ac.mass_kg),
+        c_l0=float(ac.c_l0), c_la=float(ac.c_l_alpha_per_rad),
+        lift_sigma_a=float(meas.lift_sigma_mps2), lift_sigma_cl=float(meas.lift_sigma_cl),
+        gate_lift=float(LiftModel.gate(gates.lift_probability)),
+        lift_min_aoa=float(cv.lift_min_aoa_rad), lift_max_aoa=float(cv.lift_max_aoa_rad),
+        code_lift=SENSOR_CODE["lift"],
     )
 
 
@@ -116,7 +123,7 @@ def run_filter_fast(data: SensorData, config: EkfConfig, *,
     hevent, hreason = np.empty_like(hcode), np.empty_like(hcode)
     c = np.ascontiguousarray
     i64 = np.int64
-    n_log, n_reset, n_health, skip_side, skip_polar = run_loop(
+    n_log, n_reset, n_health, skip_side, skip_polar, skip_lift = run_loop(
         cfg, c(data.imu_t), c(gyro), c(accel), x0, p0, c(step_t, dtype=float),
         c(step_src, dtype=i64), c(step_cur, dtype=i64), c(step_row, dtype=i64),
         c(step_hold, dtype=np.bool_),
@@ -137,6 +144,9 @@ def run_filter_fast(data: SensorData, config: EkfConfig, *,
         reason=np.array(REJECT_REASONS, dtype=object)[lreason[:n_log]], health=events)
     reasons = np.array(pre_reason + [RESET_REASONS[i] for i in reset_code[:n_reset]],
                        dtype=object)
+    skipped = {"side_force": int(skip_side), "polar": int(skip_polar)}
+    if skip_lift:  # the reference counts the lift only where it skipped one
+        skipped["lift"] = int(skip_lift)
     return EstimateResult(
         t=data.imu_t.copy(), state=out_state, p_diag=out_pdiag,
         aoa_rad=out_air[:, 0], ssa_rad=out_air[:, 1], tas_mps=out_air[:, 2],
@@ -144,5 +154,5 @@ def run_filter_fast(data: SensorData, config: EkfConfig, *,
         tas_sigma_mps=out_air_sig[:, 2], cov_t=cov_t, cov_pva=cov_pva, fusion=fusion,
         reset_t=np.concatenate([pre_t, reset_t[:n_reset]]), reset_reason=reasons,
         initial_state=x0, initial_p_diag=np.diag(p0).copy(),
-        skipped={"side_force": int(skip_side), "polar": int(skip_polar)}, backend="fast",
+        skipped=skipped, backend="fast",
     )
