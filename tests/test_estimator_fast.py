@@ -5,7 +5,8 @@ Kernels: every njit kernel against its reference function on seeded random state
 their σ, covariance blocks, fusion records, resets, skips) against estimator/filter.py
 to 1e-9 on a 400 s JSBSim cruise_turns flight and on synthetic flights with the other
 configuration branches (flat earth, steady polar, normal gravity, constraints on the
-static stream, GPS outlier, no gating). Tolerances are stated in ``assert_equivalent``.
+static stream, GPS outlier, no gating, faults, the lift-model constraint), and on the real
+Thor flight 75 with the lift model. Tolerances are stated in ``assert_equivalent``.
 """
 
 from __future__ import annotations
@@ -21,6 +22,7 @@ from kinematic_flight import sensors as kinematic_sensors
 
 from estimator import (
     AircraftConstants,
+    ConstraintValidity,
     EkfConfig,
     Gating,
     InitialState,
@@ -454,12 +456,15 @@ def _variant(name: str) -> EkfConfig:
         "no_constraints_no_gps": EkfConfig(aircraft=AircraftConstants(use_polar=False,
                                                                       use_side_force=False),
                                            use_gps=False),
-        # the lift model alone and with the other constraints (a glider-like lift curve)
+        # the lift model alone (a glider-like lift curve: every update fused), and with the
+        # other constraints, a C_L0 too low and an AoA window that ends inside the flight's
+        # range (gate rejections and skipped updates)
         "lift_only": EkfConfig(aircraft=AircraftConstants(
             use_polar=False, use_side_force=False, use_lift=True, c_l0=0.3,
             c_l_alpha_per_rad=5.5)),
-        "lift_and_all": EkfConfig(aircraft=AircraftConstants(use_lift=True, c_l0=0.3,
-                                                             c_l_alpha_per_rad=5.5)),
+        "lift_and_all": EkfConfig(
+            aircraft=AircraftConstants(use_lift=True, c_l0=0.1, c_l_alpha_per_rad=5.5),
+            constraints=ConstraintValidity(lift_max_aoa_rad=0.0865)),
     }[name]
 
 
@@ -476,6 +481,8 @@ def test_fast_loop_equals_reference_on_config_branches(kinematic, name):
         print(f"{name}: {lift_rows.sum()} lift updates, {ref.fusion.fused[lift_rows].mean():.3f} "
               f"fused, skipped {ref.skipped.get('lift', 0)}")
         assert lift_rows.sum() > 1000
+        if name == "lift_and_all":
+            assert (~ref.fusion.fused[lift_rows]).sum() > 0 and ref.skipped["lift"] > 0
     assert_equivalent(ref, run_filter_fast(data, config, initial=start))
 
 

@@ -238,9 +238,15 @@ def _shift_time(log):
     (None, ["--format", "ulg"], "unknown log format 'ulg'"),
     (None, ["--aircraft", "no_such_plane"], "unknown aircraft 'no_such_plane'"),
     (None, ["--from-s", "50", "--to-s", "40"], "--from-s 50 must be before --to-s 40"),
-    (None, ["--set", "wind_density=1"], "--set: expected SECTION.KEY=VALUE"),
+    (None, ["--set", "process.wind_density"], "--set: expected SECTION.KEY=VALUE"),
+    (None, ["--set", "wind_density=1"], "estimator.wind_density: Unexpected keyword"),
     (None, ["--set", "process.wind_densty=1"], "estimator.process.wind_densty"),
     (None, ["--set", "process.wind_density=-1"], "wind_density must be non-negative"),
+    (None, ["--set", "process.wind_density=true"], "wind_density: expected a number"),
+    (None, ["--set", "aircraft.use_lift=1"], "use_lift: expected true or false"),
+    (None, ["--set", "process.wind_density=inf"], "must be a finite number"),
+    (None, ["--set", "a.b.c=1", "--set", "a.b=2"], "'b' is a section, not a value"),
+    (None, ["--convert-only", "--set", "process.wind_density=1"], "not to --convert-only"),
 ])
 def test_cli_bad_input_gives_status_2_and_one_line(tmp_path, capsys, breaker, args, expected):
     folder = _csv_log(tmp_path, breaker)
@@ -276,3 +282,13 @@ def test_cli_convert_only_writes_the_cropped_log(tmp_path, capsys):
     assert len(back.imu) == 526 and len(back.gps) == 11
     assert back.metadata.extra["crop_s"] == [105.0, 115.5]
     assert math.isclose(back.imu["t"].iloc[0], 105.0)
+
+
+def test_set_overrides_parse_to_typed_nested_values():
+    from harness.replay.settings import parse_overrides
+    got = parse_overrides(["estimator.process.wind_density=1e-3", "aircraft.use_lift=False",
+                           "backend=reference", "aircraft.polar_form=steady",
+                           "cov_decimation=010", "process.wind_density=0.7"])
+    assert got == {"process": {"wind_density": 0.7}, "aircraft": {"use_lift": False,
+                   "polar_form": "steady"}, "backend": "reference", "cov_decimation": 10}
+    assert type(got["cov_decimation"]) is int and type(got["process"]["wind_density"]) is float

@@ -169,4 +169,4 @@ def test_replay_log_runs_the_estimator(tmp_path):
     assert (out / "covariance.parquet").is_file() and (out / "replay.json").is_file()
     summary = json.loads((out / "replay.json").read_text())
     assert summary["estimator_overrides"]["process"]["wind_density"] == 0.8
-    assert summary["estimator_backend"] in ("reference", "fast")
+    assert summary["estimator_backend"] == "fast"  # numba is a declared dependency

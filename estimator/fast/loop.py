@@ -261,8 +261,8 @@ def run_loop(cfg, imu_t, gyro, accel, x0, p0, step_t, step_src, step_cur, step_r
             if code != cfg.constraint_stream or not (cfg.use_side or cfg.use_polar
                                                      or cfg.use_lift):
                 continue
-            # aerodynamic constraints (eqs. 11, 12), only near steady flight; the checks
-            # use the state before the side-force update, the models the current state
+            # aerodynamic constraints (eqs. 11, 12 and the lift model); the validity checks
+            # use the state before the first of them (lift), each model the current state
             dcm_into(x[6:10], c_chk)
             body_air_velocity_into(x, c_chk, va_chk)
             aoa, ssa, tas = angles(va_chk)

@@ -61,7 +61,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--set", dest="overrides", action="append", default=[],
                    metavar="SECTION.KEY=VALUE",
                    help="override one EkfConfig value for this run, e.g. "
-                        "process.wind_density=1.0 (repeatable; after estimator.yaml)")
+                        "process.wind_density=1.0 (repeatable; applied after estimator.yaml "
+                        "and --lift)")
     p.add_argument("--no-plots", action="store_true", help="do not write the figures")
     p.add_argument("--convert-only", action="store_true",
                    help="only write the validated, cropped log (recorded-log folder) to --out")
@@ -163,6 +164,8 @@ def main(argv: list[str] | None = None) -> int:
                              f"(known: {', '.join(FORMATS)})")
         if args.dynamic_offset_pa is not None and not math.isfinite(args.dynamic_offset_pa):
             raise InputError("--dynamic-offset-pa: must be a finite number")
+        if args.convert_only and (args.overrides or args.lift is not None):
+            raise InputError("--set and --lift apply to an EKF run, not to --convert-only")
         if not args.convert_only:
             aircraft_constants(args.aircraft)  # unknown aircraft: fail before any work
             # a broken estimator.yaml or --set: also before any work

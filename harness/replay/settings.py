@@ -12,11 +12,11 @@ estimator here, so its lift-model constraint uses the published model.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any, Literal
 
-import yaml
 from pydantic import BaseModel, ConfigDict, ValidationError
 
 from estimator import EkfConfig
@@ -63,9 +63,9 @@ def _read(info: AircraftInfo) -> dict[str, Any]:
 def replay_settings(name: str, *, use_lift: bool | None = None,
                     extra: Mapping[str, Any] | None = None,
                     ) -> tuple[EkfConfig, ReplaySettings, dict[str, Any]]:
-    """EkfConfig (defaults ← constants.yaml ← estimator.yaml ← use_lift ← extra, e.g. the
-    command line's --set), the replay settings, and the merged estimator overrides as plain
-    values (for replay.json)."""
+    """EkfConfig (defaults ← constants.yaml ← estimator.yaml ← use_lift ← extra, the command
+    line's --set, applied last), the replay settings, and the merged estimator overrides as
+    plain values (for replay.json)."""
     info = load_aircraft(name)
     raw = _read(info)
     path = info.directory / SETTINGS_FILE
@@ -73,9 +73,11 @@ def replay_settings(name: str, *, use_lift: bool | None = None,
     overrides = deep_merge({"aircraft": lift}, raw.get("estimator") or {})
     if use_lift is not None:
         overrides = deep_merge(overrides, {"aircraft": {"use_lift": use_lift}})
-    if extra:
+    config = ekf_config(info, overrides, source=str(path))
+    if extra:  # after the file is known to be good, so an error names the culprit
         overrides = deep_merge(overrides, extra)
-    config = ekf_config(info, overrides, source=str(path) if not extra else f"{path} + --set")
+        config = ekf_config(info, overrides, source="--set")
+        _check_types(config, extra)
     try:
         settings = ReplaySettings.model_validate(raw.get("replay") or {})
     except ValidationError as err:
@@ -88,28 +90,55 @@ def settings_path(name: str) -> Path:
     return load_aircraft(name).directory / SETTINGS_FILE
 
 
+def _scalar(key: str, text: str) -> bool | int | float | str:
+    """A --set value: true/false, an integer, a finite float, else the word itself."""
+    word = text.strip()
+    if word.lower() in ("true", "false"):
+        return word.lower() == "true"
+    for convert in (int, float):
+        try:
+            value = convert(word)
+        except ValueError:
+            continue
+        if not math.isfinite(value):
+            raise InputError(f"--set {key}: the value must be a finite number, got '{text}'")
+        return value
+    return word
+
+
 def parse_overrides(items: list[str]) -> dict[str, Any]:
-    """`SECTION.KEY=VALUE` strings (the --set option) as a nested estimator override;
-    VALUE is read as a YAML scalar (1.0, true, energy). Unknown keys are caught later by
-    the EkfConfig validation, with the key's name."""
+    """`[estimator.]SECTION.KEY=VALUE` strings (the --set option) as a nested EkfConfig
+    override (a top-level field needs no section: backend=reference). Unknown keys and
+    values of the wrong type are caught by `replay_settings`, with the key's name."""
     out: dict[str, Any] = {}
     for item in items:
         key, sep, text = item.partition("=")
         parts = key.strip().split(".")
-        if not sep or len(parts) < 2 or not all(parts) or not text.strip():
+        if parts[0] == "estimator" and len(parts) > 1:  # the batch files' path spelling
+            parts = parts[1:]
+        if not sep or not all(parts) or not text.strip():
             raise InputError(f"--set: expected SECTION.KEY=VALUE (e.g. "
                              f"process.wind_density=1.0), got '{item}'")
-        try:
-            value = yaml.safe_load(text)
-        except yaml.YAMLError:
-            raise InputError(f"--set {key}: cannot read the value '{text}'") from None
-        if isinstance(value, (dict, list)) or value is None:
-            raise InputError(f"--set {key}: the value must be a number, true/false or a word, "
-                             f"got '{text}'")
+        value = _scalar(key, text)
         node = out
         for part in parts[:-1]:
             node = node.setdefault(part, {})
             if not isinstance(node, dict):
                 raise InputError(f"--set {key}: '{part}' was already set to a value")
+        if isinstance(node.get(parts[-1]), dict):
+            raise InputError(f"--set {key}: '{parts[-1]}' is a section, not a value")
         node[parts[-1]] = value
     return out
+
+
+def _check_types(config: EkfConfig, extra: Mapping[str, Any], prefix: str = "") -> None:
+    """A --set true/false must meet a switch and a number a number (pydantic would take
+    true for 1.0)."""
+    for key, value in extra.items():
+        name = f"{prefix}{key}"
+        current = getattr(config, key)
+        if isinstance(value, Mapping):
+            _check_types(current, value, f"{name}.")
+        elif isinstance(value, bool) != isinstance(current, bool):
+            want = "true or false" if isinstance(current, bool) else "a number or a word"
+            raise InputError(f"--set {name}: expected {want}, got {value!r}")
