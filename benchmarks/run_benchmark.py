@@ -8,8 +8,9 @@ estimator's IMU steps per second (propagation only, and with every update) for t
 reference and the compiled fast backend (after a warm-up call, whose time is reported), the
 same-size linear algebra through filterpy's KalmanFilter as the reference a
 Python user would pick, the ratio of a whole `run-scenario --no-plots` to the
-flight alone, and the peak memory; writes benchmark.json. Nothing here asserts
-a time: the numbers are for people and for comparing runs.
+flight alone, both backends on a real log with the lift-model constraint (UMN Thor
+flight 75, when ../shared/data holds it), and the peak memory; writes benchmark.json.
+Nothing here asserts a time: the numbers are for people and for comparing runs.
 """
 
 from __future__ import annotations
@@ -83,12 +84,44 @@ def filterpy_steps_per_s(n_imu: int, gps_every: int, pressure_every: int) -> flo
     return n_imu / (time.perf_counter() - t0)
 
 
+FLIGHT75 = ROOT.parent / "shared" / "data" / "umn_thor_flight75_2012-10-10.mat"
+
+
+def replay_speed(log_path: Path) -> dict | None:
+    """Both backends on a real log as replay-log runs it (Thor, lift model on)."""
+    if not log_path.is_file():
+        print(f"replay: {log_path} not present, skipped")
+        return None
+    from harness.replay.convert import log_to_sensor_data
+    from harness.replay.crop import airborne_window, crop_log
+    from harness.replay.load import load_log
+    from harness.replay.run import prepare_start
+    from harness.replay.settings import replay_settings
+    from harness.replay.validate import clean_log
+
+    full, _ = clean_log(load_log(log_path, None, aircraft="thor"))
+    window, _ = clean_log(crop_log(full, *airborne_window(full)))
+    config, settings, _ = replay_settings("thor")
+    prepared = prepare_start(full, window, settings)
+    data = log_to_sensor_data(prepared.log, dynamic_offset_pa=prepared.dynamic_offset_pa,
+                              static_offset_pa=prepared.static_offset_pa)
+    run_filter(data, config)  # warm-up: JIT compile or cache load
+    fast, t_fast = timed(run_filter, data, config)
+    _, t_ref = timed(run_filter, data, dataclasses.replace(config, backend="reference"))
+    n = len(data.imu_t)
+    return {"log": log_path.name, "imu_samples": n, "use_lift": config.aircraft.use_lift,
+            "fast_backend_ran": fast.backend, "reference_steps_per_s": n / t_ref,
+            "fast_steps_per_s": n / t_fast, "fast_over_reference": t_ref / t_fast}
+
+
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--scenario", default=str(ROOT / "scenarios" / "cruise_turns.yaml"))
     p.add_argument("--duration-s", type=float, default=None)
     p.add_argument("--filterpy-steps", type=int, default=20000)
     p.add_argument("--out", type=Path, default=Path("."))
+    p.add_argument("--replay-log", type=Path, default=FLIGHT75,
+                   help="real UMN log for the replay figures (default: flight 75)")
     args = p.parse_args(argv)
 
     scenario = load_scenario(args.scenario)
@@ -124,6 +157,7 @@ def main(argv: list[str] | None = None) -> int:
         _, t_whole = timed(run_prepared, prep, RunOptions(duration_s=args.duration_s,
                                                           plots=False, out=Path(tmp) / "run"))
     fp_rate = filterpy_steps_per_s(args.filterpy_steps, gps_every=10, pressure_every=2)
+    replay = replay_speed(args.replay_log)
 
     # the estimator stage is timed with the backend a run uses (the default: fast)
     t_default = t_est_fast if prep.ekf.backend == "fast" else t_est
@@ -149,6 +183,7 @@ def main(argv: list[str] | None = None) -> int:
         "filterpy_steps_per_s": fp_rate,
         "estimator_over_filterpy": (n_imu / t_default) / fp_rate,
         "run_scenario_over_flight_ratio": t_whole / t_flight,
+        "replay": replay,
         "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0,
         "python": platform.python_version(),
         "machine": platform.machine(),
@@ -165,6 +200,10 @@ def main(argv: list[str] | None = None) -> int:
     print(f"filterpy KalmanFilter (18 st.) {fp_rate:10.0f} steps/s  ({prep.ekf.backend} EKF is "
           f"{bench['estimator_over_filterpy']:.1f}x)")
     print(f"run-scenario --no-plots / flight alone  {bench['run_scenario_over_flight_ratio']:.2f}")
+    if replay is not None:
+        print(f"replay {replay['log']} (lift {'on' if replay['use_lift'] else 'off'}): reference "
+              f"{replay['reference_steps_per_s']:.0f}, fast {replay['fast_steps_per_s']:.0f} "
+              f"IMU steps/s ({replay['fast_over_reference']:.1f}x)")
     print(f"peak RSS                       {bench['peak_rss_mb']:10.0f} MB")
     args.out.mkdir(parents=True, exist_ok=True)
     (args.out / "benchmark.json").write_text(json.dumps(bench, indent=2) + "\n")
