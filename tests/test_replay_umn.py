@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 
 import numpy as np
 import pandas as pd
@@ -170,3 +171,7 @@ def test_replay_log_runs_the_estimator(tmp_path):
     summary = json.loads((out / "replay.json").read_text())
     assert summary["estimator_overrides"]["process"]["wind_density"] == 0.8
     assert summary["estimator_backend"] == "fast"  # numba is a declared dependency
+    report = (out / "report.md").read_text()
+    assert "| AoA − probe (deg) |" in report and "| roll − reference estimator (deg) |" in report
+    links = re.findall(r"!\[[^]]*\]\(([^)]+)\)", report)
+    assert len(links) >= 5 and all((out / link).is_file() for link in links)

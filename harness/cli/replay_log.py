@@ -20,6 +20,7 @@ from harness.replay.crop import airborne_window, crop_log
 from harness.replay.folder import write_log_folder
 from harness.replay.load import FORMATS, load_log
 from harness.replay.log import RecordedLog
+from harness.replay.report_md import write_replay_report
 from harness.replay.run import PreparedReplay, prepare_start, run_replay, write_replay_outputs
 from harness.replay.settings import parse_overrides, replay_settings
 from harness.replay.validate import clean_log
@@ -183,6 +184,7 @@ def main(argv: list[str] | None = None) -> int:
                 extra, metrics = _run_estimator(full, log, args, stage, notes)
                 summary.update(extra)
                 (stage / "replay.json").write_text(json.dumps(summary, indent=2))
+                write_replay_report(stage, summary, metrics)
         if not args.quiet:
             for note in notes:
                 print(f"note: {note}")

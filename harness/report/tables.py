@@ -50,12 +50,16 @@ def table_rows(metrics: Mapping, paper: Mapping[str, PaperRow] | None = None) ->
     return rows
 
 
-def markdown_table(metrics: Mapping, paper: Mapping[str, PaperRow] | None = None) -> str:
-    """The table as GitHub markdown."""
-    rows = table_rows(metrics, paper)
+def markdown_rows(rows: list[list[str]]) -> str:
+    """A header row and data rows as a GitHub markdown table."""
     lines = ["| " + " | ".join(rows[0]) + " |", "|" + "---|" * len(rows[0])]
     lines += ["| " + " | ".join(r) + " |" for r in rows[1:]]
     return "\n".join(lines) + "\n"
+
+
+def markdown_table(metrics: Mapping, paper: Mapping[str, PaperRow] | None = None) -> str:
+    """The table as GitHub markdown."""
+    return markdown_rows(table_rows(metrics, paper))
 
 
 def _tex_escape(text: str) -> str:

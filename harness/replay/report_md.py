@@ -1,0 +1,83 @@
+"""report.md of a replay: what was run, the errors against the log's references, the
+filter's fusion statistics and the figures, for a reader who opens only that file."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from pathlib import Path
+
+from harness.report.tables import fmt, markdown_rows
+
+LABELS = {"aoa": "AoA", "ssa": "SSA"}
+CAPTIONS = {
+    "fig04": "Ground path and height: EKF against the GPS fixes.",
+    "fig05": "Euler angles: EKF against the log's onboard estimator.",
+    "fig06": "AoA and sideslip: EKF (±3σ) against the air-data probe and the "
+             "constant-wind baseline.",
+    "fig07": "IMU bias estimates with ±3σ.",
+    "fig08": "Wind estimate (NED).",
+    "fig11": "Position minus GPS fix with the EKF's ±3σ.",
+}
+
+
+def _difference_rows(metrics: Mapping) -> list[list[str]]:
+    rows = [["Difference", "Mean", "Std", "RMSE", "Samples"]]
+    for block, what, unit in (("probe", ("aoa", "ssa"), "deg"),
+                              ("reference_nav", ("roll", "pitch", "yaw"), "deg")):
+        ref = "probe" if block == "probe" else "reference estimator"
+        for name in what:
+            st = metrics.get(block, {}).get(name)
+            if st is not None:
+                rows.append([f"{LABELS.get(name, name)} − {ref} ({unit})",
+                             fmt(st["mean_deg"]), fmt(st["std_deg"]), fmt(st["rmse_deg"]),
+                             str(st["n"])])
+    for axis in ("n", "e", "d"):
+        st = metrics.get("gps", {}).get(axis)
+        if st is not None:
+            rows.append([f"position {axis.upper()} − GPS fix (m)", fmt(st["mean"]),
+                         fmt(st["std"]), fmt(st["rmse"]), str(st["n"])])
+    return rows
+
+
+def _fusion_rows(metrics: Mapping) -> list[list[str]]:
+    rows = [["Sensor", "Updates", "Rejected", "Mean NIS"]]
+    for sensor, st in metrics.get("fusion", {}).items():
+        rows.append([sensor, str(st["attempts"]), f"{100 * st['rejected_fraction']:.1f} %",
+                     fmt(st["nis_mean"])])
+    return rows
+
+
+def write_replay_report(out_dir: Path, summary: Mapping, metrics: Mapping) -> Path:
+    """Write out_dir/report.md from replay.json's summary and metrics.json's content."""
+    t0, t1 = summary["window_s"]
+    lift = summary.get("aircraft_constants", {}).get("use_lift")
+    lines = [
+        f"# Replay report: {Path(summary['log']).name}", "",
+        f"- Aircraft: `{summary['aircraft']}`; lift-model constraint "
+        f"{'on' if lift else 'off'}; estimator loop: {summary.get('estimator_backend')}",
+        f"- Log window {t0:.2f}–{t1:.2f} s, EKF from {summary.get('start_s', t0):.2f} s; "
+        f"errors counted after {fmt(metrics.get('settle_s'))} s of settling",
+        f"- Pressure zeros applied: dynamic {fmt(summary.get('dynamic_offset_pa'))} Pa, "
+        f"static {fmt(summary.get('static_offset_pa'))} Pa",
+        f"- Guard resets: {metrics.get('resets', 0)}", "",
+    ]
+    lines += [f"- note: {n}" for n in summary.get("notes", [])]
+    lines += ["", "## Estimate minus the log's references", "",
+              "There is no truth in a real log: these are differences against other "
+              "measurements and another estimator, each with errors of its own.", "",
+              markdown_rows(_difference_rows(metrics))]
+    base = metrics.get("constant_wind_baseline")
+    if base is not None:
+        lines += [f"Naive baseline (the reference attitude and velocity with one constant "
+                  f"wind {fmt(base['wind_ned_mps'])} m/s fitted to GPS velocity and "
+                  f"airspeed): AoA − probe std {fmt(base['aoa']['std_deg'])} deg, SSA − probe "
+                  f"std {fmt(base['ssa']['std_deg'])} deg.", ""]
+    lines += ["## Fusion (after settling)", "",
+              "Mean NIS near 1 means the innovations match their predicted variance.", "",
+              markdown_rows(_fusion_rows(metrics)), "## Figures", ""]
+    for fig in sorted(out_dir.glob("fig*.png")):
+        caption = CAPTIONS.get(fig.name[:5], fig.stem.replace("_", " "))
+        lines += [f"![{caption}]({fig.name})", "", f"*{caption}*", ""]
+    path = out_dir / "report.md"
+    path.write_text("\n".join(lines))
+    return path
