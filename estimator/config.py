@@ -244,6 +244,14 @@ class HealthMonitor:
     # this multiple of cl_max is implausible (a draining pitot): not fused, and it counts
     # as a gate failure for the monitor (needs AircraftConstants.cl_max > 0)
     lift_plausibility_factor: float = 1.25
+    # a healthy pitot in a sharp gust: the wind state falls behind and the gate shuts every
+    # pitot update out. After pitot_lockout_s of only gate-rejected pitot updates that the
+    # normal specific force corroborates (n off its turn value 1/cos φ by at least
+    # gust_min_load_deviation, to the side the pitot's innovation says), the wind
+    # covariance along the air velocity is reopened by the mismatch the pitot implies
+    # (0 disables). A drain or offset leaves n alone and goes on to be blocked.
+    pitot_lockout_s: float = 0.2
+    gust_min_load_deviation: float = 0.1
     # white-noise densities added to attitude and velocity while a gap is crossed on the
     # held sample: ~2 deg/s and ~1 m/s² of unknown rate / force change over a 2 s gap
     imu_hold_gyro_density: float = 0.05  # rad/√s
@@ -255,6 +263,7 @@ class HealthMonitor:
         _check_positive(self, ("dynamic_stuck_time_s", "static_stuck_time_s",
                                "stuck_tolerance_pa",
                                "gps_reset_timeout_s", "imu_hold_gyro_density",
+                               "pitot_lockout_s", "gust_min_load_deviation",
                                "imu_hold_accel_density"), allow_zero=True)
         if not 0.0 < self.fail_fraction < 1.0:
             raise ValueError(f"HealthMonitor.fail_fraction must be in (0, 1), got "

@@ -5,6 +5,7 @@ import math
 import numpy as np
 from scipy.stats import chi2
 
+from . import atmosphere as isa
 from . import layout as L
 from .airdata import air_velocity_jacobian, angle_gradients, angles
 from .config import EkfConfig
@@ -175,6 +176,8 @@ def run_filter(data: SensorData, config: EkfConfig, *,
     gps_reset_s = hm.gps_reset_timeout_s if monitor else 0.0
     pd_per_lift_force = _pd_per_lift_force(config)
     gps_fail_since = math.nan  # time of the first rejected fix of the current streak
+    lockout_s = hm.pitot_lockout_s if monitor else 0.0
+    dyn_fail_since = math.nan  # time of the first gated-out pitot update of the streak
 
     for s_i in range(step_t.size):
         # k: the IMU sample that is current at this step's end (the held one inside a gap)
@@ -232,7 +235,8 @@ def run_filter(data: SensorData, config: EkfConfig, *,
                 implausible = (code == _EV_DYNAMIC and pd_per_lift_force > 0.0
                                and y < pd_per_lift_force * -(accel[k, 2] - x[18]))
                 row = health[code - 1]
-                if monitor and (row[HS_BLOCKED] != 0.0 or implausible):  # not fused, kept
+                held = monitor and (row[HS_BLOCKED] != 0.0 or implausible)
+                if held:  # not fused, kept
                     s = float(h @ p @ h) + r_var
                     nis = z * z / s if s > 0.0 else math.inf
                     fused = False
@@ -249,6 +253,18 @@ def run_filter(data: SensorData, config: EkfConfig, *,
                     if event:
                         log.add_health(te, rec, event, RS_PROBATION if event == EV_RECOVERED
                                        else int(row[HS_REASON]))
+                # a pitot gated out by a gust the wind state could not follow: reopen it
+                if code == _EV_DYNAMIC and lockout_s > 0.0:
+                    if fused or held:
+                        dyn_fail_since = math.nan
+                    elif not math.isfinite(dyn_fail_since):
+                        dyn_fail_since = te
+                    elif (te - dyn_fail_since >= lockout_s
+                          and _gust_corroborates(x, accel[k], z, gravity,
+                                                 hm.gust_min_load_deviation)):
+                        p = _reopen_wind(x, p, z)
+                        record_reset(te, "wind_reopened_gust")
+                        dyn_fail_since = math.nan
             if fused:
                 x, p = _accept(x, p, x_new, p_new, te, record_reset)
             if code != constraint_stream or not (use_side or use_polar or ac.use_lift):
@@ -433,6 +449,35 @@ def _reset_position(x: np.ndarray, p: np.ndarray, lla: np.ndarray,
     p_new[:, L.D_POS] = 0.0
     p_new[L.D_POS, L.D_POS] = np.diag(r_var)
     return x_new, p_new
+
+
+def _gust_corroborates(x: np.ndarray, accel_b: np.ndarray, z_pa: float, gravity: Gravity,
+                       min_deviation: float) -> bool:
+    """Does the normal specific force say the airspeed changed the way the pitot says?
+
+    A gust that changes the airspeed changes the lift with it: the load factor n leaves
+    its steady-turn value 1/cos φ (φ from the state) to the side of the pitot's innovation
+    z (higher p_d, more lift). A draining or offset pitot leaves n where it was.
+    """
+    g_now, _, _ = gravity.evaluate(x[0], x[2])
+    load = -(accel_b[2] - x[L.BA][2]) / g_now
+    qw, qx, qy, qz = x[L.QUAT]
+    c21, c22 = 2.0 * (qy * qz + qw * qx), 1.0 - 2.0 * (qx * qx + qy * qy)
+    cos_roll = c22 / math.sqrt(c21 * c21 + c22 * c22)
+    deviation = load - 1.0 / max(cos_roll, 0.2)
+    return abs(deviation) >= min_deviation and deviation * z_pa > 0.0
+
+
+def _reopen_wind(x: np.ndarray, p: np.ndarray, z_pa: float) -> np.ndarray:
+    """P with the wind variance along the air velocity u raised by the airspeed mismatch
+    the pitot implies, ΔV = z / (ρ V) (from p_d = ½ρV²): its next update passes the gate."""
+    va = x[L.VEL] - x[L.WIND]
+    tas = math.sqrt(float(va @ va))
+    dv = z_pa / (isa.density_kgpm3(x[2]) * tas)
+    u = va / tas
+    p_new = p.copy()
+    p_new[L.D_WIND, L.D_WIND] += (dv * dv) * np.outer(u, u)
+    return p_new
 
 
 def _tas_consider(h: np.ndarray, p: np.ndarray, u_n: np.ndarray) -> float:

@@ -16,7 +16,7 @@ import math
 
 import numpy as np
 import pytest
-from conftest import FLIGHT75, SCENARIOS
+from conftest import FLIGHT75, simulated_flight
 from kinematic_flight import fly as fly_kinematic
 from kinematic_flight import sensors as kinematic_sensors
 
@@ -413,17 +413,9 @@ def assert_equivalent(ref, fast, tol: float = LOOP_TOL) -> None:
 def cruise_data():
     """400 s of cruise_turns (two turns, light turbulence, Table I sensor noise)."""
     from harness.estimation import sensor_data
-    from harness.runner import prepare
-    from harness.scenario.loader import load_scenario
-    from harness.seeds import seed_streams
-    from harness.sensors.generate import generate_sensors
-    from harness.sim.flight import fly
 
-    scenario = load_scenario(SCENARIOS / "cruise_turns.yaml")
-    prep = prepare(scenario)
-    truth = fly(scenario, duration_s=400.0).truth
-    streams = generate_sensors(truth, prep.sensors, seed_streams(scenario.seed)["sensors"])
-    return sensor_data(streams), prep.ekf
+    _, streams, ekf = simulated_flight("cruise_turns.yaml", 400.0)
+    return sensor_data(streams), ekf
 
 
 def test_fast_loop_equals_reference_on_jsbsim_cruise_turns(cruise_data):
@@ -577,5 +569,6 @@ def test_fast_loop_equals_reference_on_thor_flight75_with_lift():
     print(f"flight 75: {lift_rows.sum()} lift updates, {(~ref.fusion.fused[lift_rows]).sum()} "
           f"rejected, skipped {ref.skipped.get('lift', 0)}")
     assert (~ref.fusion.fused[lift_rows]).sum() > 0 and ref.skipped.get("lift", 0) > 0
+    assert "wind_reopened_gust" in set(ref.reset_reason)  # the gust reopen runs here too
     assert fast.backend == "fast"
     assert_equivalent(ref, fast)

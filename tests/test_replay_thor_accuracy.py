@@ -3,11 +3,9 @@ EKF, and the recorded-log round trip of a simulated flight (docs/replay.md, "Eva
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 import pytest
-from conftest import FLIGHT75
+from conftest import FLIGHT75, simulated_flight
 
 from estimator import run_filter
 from harness.estimation import sensor_data
@@ -84,7 +82,12 @@ def _print(name: str, m: dict) -> None:
 def test_flight75_runs_without_divergence_or_rejection_storms(variant, request):
     prepared, run, m = request.getfixturevalue(variant)
     _print(variant, m)
-    assert run.result.reset_t.size == 0
+    # no guard fired but the gust reopen of the wind (a healthy pitot gated out while the
+    # normal force shows the gust: 351.7 s, IAS +4 m/s and 1.9 g within 0.06 s)
+    reasons = list(run.result.reset_reason)
+    print(f"  resets: {list(zip(np.round(run.result.reset_t, 2), reasons, strict=True))}")
+    assert set(reasons) <= {"wind_reopened_gust"}
+    assert len(reasons) <= 3  # a few gusts, not a storm: at most one per 100 s of flight
     assert len(run.result.fusion.health.event) == 0  # the health monitor blocked nothing
     late = run.fusion[run.fusion["t"] >= run.estimates["t"].iloc[0] + SETTLE_S]
     assert {"gps", "static", "dynamic"} <= set(late["sensor"])
@@ -158,28 +161,19 @@ def test_flight75_roll_pitch_against_onboard_ekf_without_lift(without_lift):
 def test_simulated_cruise_turns_replay_equals_direct_run(tmp_path):
     """A simulated flight written in the recorded-log format and replayed gives the same
     estimates as the direct run with the same EkfConfig."""
-    from harness.runner import prepare
-    from harness.scenario.loader import load_scenario
-    from harness.seeds import seed_streams
-    from harness.sensors.generate import generate_sensors
-    from harness.sim.flight import fly
-
-    root = Path(__file__).resolve().parent.parent
-    prep = prepare(load_scenario(root / "scenarios" / "cruise_turns.yaml"))
-    truth = fly(prep.scenario, duration_s=60.0).truth
-    streams = generate_sensors(truth, prep.sensors, seed_streams(3)["sensors"])
-    direct = run_filter(sensor_data(streams), prep.ekf)
+    _, streams, ekf = simulated_flight("cruise_turns.yaml", 60.0, seed=3)
+    direct = run_filter(sensor_data(streams), ekf)
 
     cols = {"imu": ["t", "gyro_x_radps", "gyro_y_radps", "gyro_z_radps", "accel_x_mps2",
                     "accel_y_mps2", "accel_z_mps2"], "static": ["t", "p_static_pa"],
             "dynamic": ["t", "p_dynamic_pa"], "gps": ["t", "lat_rad", "lon_rad", "height_m"]}
-    log = RecordedLog(metadata=LogMetadata(aircraft=prep.scenario.aircraft, source="sim"),
+    log = RecordedLog(metadata=LogMetadata(aircraft="asg29", source="sim"),
                       **{k: getattr(streams, k)[c].reset_index(drop=True)
                          for k, c in cols.items()})
     write_log_folder(log, tmp_path / "log")
     replayed_log, notes = clean_log(read_log_folder(tmp_path / "log"))
     print(f"{len(streams.imu)} IMU samples, {len(streams.gps)} GPS fixes; notes: {notes}")
-    replay = run_filter(log_to_sensor_data(replayed_log), prep.ekf)
+    replay = run_filter(log_to_sensor_data(replayed_log), ekf)
     diff = np.max(np.abs(replay.state - direct.state))
     print(f"max |state difference| replay vs direct: {diff:.3g}")
     assert replay.state.shape == direct.state.shape

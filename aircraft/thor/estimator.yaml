@@ -7,7 +7,7 @@ estimator:
   process:
     gyro_noise_density: 0.01        # rad/(s√Hz): in-flight gyro white noise 0.086 rad/s at 50 Hz
     accel_noise_density: 0.3        # m/(s²√Hz): vibration 0.6 m/s² (z, 50 Hz) + lever arm, scale
-    wind_density: 1.0               # m/(s²√Hz): pitot NIS closest to 1 (1.73 at the default 0.5);
+    wind_density: 1.0               # m/(s²√Hz): pitot NIS closest to 1 (1.70 at the default 0.5);
                                     # low-altitude Dryden at 58 m AGL, 17 m/s brackets 0.3-1.5
   measurement:
     static_sigma_pa: 40.0           # 18-21 Pa white + a static-port error that moves with AoA

@@ -22,7 +22,7 @@ if TYPE_CHECKING:  # pragma: no cover
 # sha256 of the estimator/filter.py + health.py the compiled loop mirrors: any edit of the
 # reference loop or the health monitor switches the fast path off (and fails
 # tests/test_estimator_fast.py) until the compiled loop is brought level and this updated
-MIRRORED_FILTER_SHA256 = "8a6515380cc28604507e99ad77a22c9d9f6987b231e2f664449337d4cd211fd1"
+MIRRORED_FILTER_SHA256 = "e5c72a43a4379188f1f16f2c6d6401165cba445295b3e85c692c3f1710ec7d53"
 
 
 def filter_fingerprint() -> str:

@@ -12,7 +12,7 @@ import numpy as np
 from numba import njit
 
 from .. import health as _health
-from .kernels_math import JIT, body_air_velocity_into, dcm_into, gravity
+from .kernels_math import JIT, body_air_velocity_into, dcm_into, density, gravity
 from .kernels_measure import (
     air_data_sigma_into,
     angles,
@@ -38,9 +38,9 @@ from .kernels_update import (
 EV_GPS, EV_STATIC, EV_DYNAMIC = 0, 1, 2
 # reset codes, in the order of RESET_REASONS
 STATE_NONFINITE, COVARIANCE_NOT_PD = 0, 1
-GPS_POSITION_RESET = 4
+GPS_POSITION_RESET, WIND_REOPENED_GUST = 4, 5
 RESET_REASONS = ("state_nonfinite", "covariance_not_pd", "update_nonfinite",
-                 "update_covariance_not_pd", "gps_position_reset")
+                 "update_covariance_not_pd", "gps_position_reset", "wind_reopened_gust")
 # fusion-record reasons (records.REJECT_REASONS order) and health-monitor codes (health.py)
 RJ_FUSED, RJ_GATE, RJ_BLOCKED, RJ_INVALID, RJ_IMPLAUSIBLE = 0, 1, 2, 3, 4
 HS_BLOCKED, HS_REASON = _health.HS_BLOCKED, _health.HS_REASON
@@ -62,6 +62,7 @@ LoopConfig = namedtuple("LoopConfig", [
     "pd_per_lift_force",
     "use_lift", "k_lift", "c_l0", "c_la", "lift_sigma_a", "lift_sigma_cl", "gate_lift",
     "lift_min_aoa", "lift_max_aoa", "code_lift",
+    "lockout_s", "gust_min_load_dev",
 ])
 
 
@@ -141,6 +142,7 @@ def run_loop(cfg, imu_t, gyro, accel, x0, p0, step_t, step_src, step_cur, step_r
     skip_lift = 0
     ev = 0
     gps_fail_since = math.nan
+    dyn_fail_since = math.nan
     normal, g_const, tau, rotating = cfg.normal_gravity, cfg.g_const, cfg.tau, cfg.rotating
 
     for s_i in range(step_t.size):
@@ -226,7 +228,8 @@ def run_loop(cfg, imu_t, gyro, accel, x0, p0, step_t, step_src, step_cur, step_r
                 implausible = (code == EV_DYNAMIC and cfg.pd_per_lift_force > 0.0
                                and y < cfg.pd_per_lift_force * -(accel[k, 2] - x[18]))
                 row = health[code - 1]
-                if cfg.monitor and (row[HS_BLOCKED] != 0.0 or implausible):  # not fused
+                held = cfg.monitor and (row[HS_BLOCKED] != 0.0 or implausible)
+                if held:  # not fused
                     s = 0.0
                     for i in range(18):
                         acc = 0.0
@@ -256,6 +259,20 @@ def run_loop(cfg, imu_t, gyro, accel, x0, p0, step_t, step_src, step_cur, step_r
                         hreason[n_health] = (RS_PROBATION if event == EV_RECOVERED
                                              else int(row[HS_REASON]))
                         n_health += 1
+                # filter.py: a pitot gated out by a gust the wind state could not follow
+                if code == EV_DYNAMIC and cfg.lockout_s > 0.0:
+                    if fused or held:
+                        dyn_fail_since = math.nan
+                    elif not math.isfinite(dyn_fail_since):
+                        dyn_fail_since = te
+                    elif (te - dyn_fail_since >= cfg.lockout_s
+                          and _gust_reopen(x, p, accel[k, 2], z,
+                                           gravity(normal, g_const, x[0], x[2])[0],
+                                           cfg.gust_min_load_dev)):
+                        reset_t[n_reset] = te
+                        reset_code[n_reset] = WIND_REOPENED_GUST
+                        n_reset += 1
+                        dyn_fail_since = math.nan
             if fused:
                 n_reset = _accept(x, p, x_new, p_new, te, reset_t, reset_code, n_reset)
             if code != cfg.constraint_stream or not (cfg.use_side or cfg.use_polar
@@ -361,6 +378,27 @@ def run_loop(cfg, imu_t, gyro, accel, x0, p0, step_t, step_src, step_cur, step_r
             cov_t[j] = t_k
             cov_pva[j] = p[0:9, 0:9]
     return n_log, n_reset, n_health, skip_side, skip_polar, skip_lift
+
+
+@njit(**JIT)
+def _gust_reopen(x, p, accel_z, z, g_now, min_dev):
+    """filter._gust_corroborates, then filter._reopen_wind in place; True if reopened."""
+    load = -(accel_z - x[18]) / g_now
+    qw, qx, qy, qz = x[6], x[7], x[8], x[9]
+    c21, c22 = 2.0 * (qy * qz + qw * qx), 1.0 - 2.0 * (qx * qx + qy * qy)
+    cos_roll = c22 / math.sqrt(c21 * c21 + c22 * c22)
+    deviation = load - 1.0 / max(cos_roll, 0.2)
+    if not (abs(deviation) >= min_dev and deviation * z > 0.0):
+        return False
+    va0, va1, va2 = x[3] - x[10], x[4] - x[11], x[5] - x[12]
+    tas = math.sqrt(va0 * va0 + va1 * va1 + va2 * va2)
+    dv = z / (density(x[2]) * tas)
+    u = (va0 / tas, va1 / tas, va2 / tas)
+    w = dv * dv
+    for i in range(3):
+        for j in range(3):
+            p[9 + i, 9 + j] += w * (u[i] * u[j])
+    return True
 
 
 @njit(**JIT)

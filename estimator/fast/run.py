@@ -68,6 +68,8 @@ def loop_config(data: SensorData, config: EkfConfig) -> LoopConfig:
         gate_lift=float(LiftModel.gate(gates.lift_probability)),
         lift_min_aoa=float(cv.lift_min_aoa_rad), lift_max_aoa=float(cv.lift_max_aoa_rad),
         code_lift=SENSOR_CODE["lift"],
+        lockout_s=float(hm.pitot_lockout_s) if hm.enabled else 0.0,
+        gust_min_load_dev=float(hm.gust_min_load_deviation),
     )
 
 
