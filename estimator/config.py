@@ -218,8 +218,10 @@ class HealthMonitor:
     Pressure sensors: blocked when the EMA (time constant ``window_s``) of gate failures
     exceeds ``fail_fraction`` or the reading has not changed by more than
     ``stuck_tolerance_pa`` for ``*_stuck_time_s`` (0 disables); recovered after
-    ``probation_s`` in bounds while not fused. GPS: after ``gps_reset_timeout_s`` of only
-    rejected fixes the position is reset to the fix (0 disables). IMU samples beyond
+    ``probation_s`` in bounds while not fused; a pitot gated out in a gust the load factor
+    corroborates reopens the wind instead (``pitot_lockout_s``). GPS: after
+    ``gps_reset_timeout_s`` of only rejected fixes the position is reset to the fix
+    (0 disables). IMU samples beyond
     the ranges below are replaced by the last good one. Gaps in the IMU stream longer than
     ``imu_gap_factor`` nominal periods are crossed in sub-steps of the nominal period.
     """
