@@ -247,11 +247,13 @@ class HealthMonitor:
     # as a gate failure for the monitor (needs AircraftConstants.cl_max > 0)
     lift_plausibility_factor: float = 1.25
     # a healthy pitot in a sharp gust: the wind state falls behind and the gate shuts every
-    # pitot update out. After pitot_lockout_s of only gate-rejected pitot updates that the
-    # normal specific force corroborates (n off its turn value 1/cos φ by at least
-    # gust_min_load_deviation, to the side the pitot's innovation says), the wind
-    # covariance along the air velocity is reopened by the mismatch the pitot implies
-    # (0 disables). A drain or offset leaves n alone and goes on to be blocked.
+    # pitot update out. After pitot_lockout_s of only gate-rejected pitot updates (TAS at
+    # least min_tas_mps), the lift is asked once: a gust changes p_d at about the same AoA,
+    # so the load ratio n·cos φ − 1, averaged over the streak, follows the pressure ratio
+    # p_d/p̂_d − 1 (same sign, at least half its size and at least
+    # gust_min_load_deviation); then the wind covariance along the air velocity is
+    # reopened by the mismatch the pitot implies (0 disables). A pitot wrong by a factor
+    # leaves the lift where it was and goes on to be blocked.
     pitot_lockout_s: float = 0.2
     gust_min_load_deviation: float = 0.1
     # white-noise densities added to attitude and velocity while a gap is crossed on the
@@ -260,12 +262,12 @@ class HealthMonitor:
     imu_hold_accel_density: float = 1.0  # m/(s·√s)
 
     def __post_init__(self) -> None:
-        _check_positive(self, ("window_s", "probation_s",
+        _check_positive(self, ("window_s", "probation_s", "gust_min_load_deviation",
                                "imu_max_accel_mps2", "imu_max_gyro_radps"))
         _check_positive(self, ("dynamic_stuck_time_s", "static_stuck_time_s",
                                "stuck_tolerance_pa",
                                "gps_reset_timeout_s", "imu_hold_gyro_density",
-                               "pitot_lockout_s", "gust_min_load_deviation",
+                               "pitot_lockout_s",
                                "imu_hold_accel_density"), allow_zero=True)
         if not 0.0 < self.fail_fraction < 1.0:
             raise ValueError(f"HealthMonitor.fail_fraction must be in (0, 1), got "

@@ -177,7 +177,9 @@ def run_filter(data: SensorData, config: EkfConfig, *,
     pd_per_lift_force = _pd_per_lift_force(config)
     gps_fail_since = math.nan  # time of the first rejected fix of the current streak
     lockout_s = hm.pitot_lockout_s if monitor else 0.0
-    dyn_fail_since = math.nan  # time of the first gated-out pitot update of the streak
+    # streak of gated-out pitot updates: start time, Σ(p_d ratio − 1), Σ(load ratio − 1),
+    # count (−1 once decided)
+    streak = np.array([math.nan, 0.0, 0.0, 0.0])
 
     for s_i in range(step_t.size):
         # k: the IMU sample that is current at this step's end (the held one inside a gap)
@@ -255,16 +257,21 @@ def run_filter(data: SensorData, config: EkfConfig, *,
                                        else int(row[HS_REASON]))
                 # a pitot gated out by a gust the wind state could not follow: reopen it
                 if code == _EV_DYNAMIC and lockout_s > 0.0:
-                    if fused or held:
-                        dyn_fail_since = math.nan
-                    elif not math.isfinite(dyn_fail_since):
-                        dyn_fail_since = te
-                    elif (te - dyn_fail_since >= lockout_s
-                          and _gust_corroborates(x, accel[k], z, gravity,
-                                                 hm.gust_min_load_deviation)):
-                        p = _reopen_wind(x, p, z)
-                        record_reset(te, "wind_reopened_gust")
-                        dyn_fail_since = math.nan
+                    va_now = x[L.VEL] - x[L.WIND]
+                    tas_now = math.sqrt(float(va_now @ va_now))
+                    if fused or held or tas_now < cv.min_tas_mps:
+                        streak[:] = (math.nan, 0.0, 0.0, 0.0)
+                    else:
+                        if not math.isfinite(streak[0]):
+                            streak[:] = (te, 0.0, 0.0, 0.0)
+                        _streak_add(streak, x, accel[k], y, z, gravity)
+                        if te - streak[0] >= lockout_s and streak[3] >= 0.0:
+                            ok = _gust_corroborates(streak, hm.gust_min_load_deviation)
+                            streak[3] = -1.0  # decided once per streak
+                            if ok:
+                                p = _reopen_wind(x, p, z)
+                                record_reset(te, "wind_reopened_gust")
+                                streak[:] = (math.nan, 0.0, 0.0, 0.0)
             if fused:
                 x, p = _accept(x, p, x_new, p_new, te, record_reset)
             if code != constraint_stream or not (use_side or use_polar or ac.use_lift):
@@ -451,21 +458,32 @@ def _reset_position(x: np.ndarray, p: np.ndarray, lla: np.ndarray,
     return x_new, p_new
 
 
-def _gust_corroborates(x: np.ndarray, accel_b: np.ndarray, z_pa: float, gravity: Gravity,
-                       min_deviation: float) -> bool:
-    """Does the normal specific force say the airspeed changed the way the pitot says?
-
-    A gust that changes the airspeed changes the lift with it: the load factor n leaves
-    its steady-turn value 1/cos φ (φ from the state) to the side of the pitot's innovation
-    z (higher p_d, more lift). A draining or offset pitot leaves n where it was.
-    """
+def _streak_add(streak: np.ndarray, x: np.ndarray, accel_b: np.ndarray, y_pa: float,
+                z_pa: float, gravity: Gravity) -> None:
+    """Add one gated-out pitot sample to the streak: the pressure ratio the pitot claims
+    (measured / predicted p_d) and the load ratio the accelerometer shows (n / 1/cos φ)."""
     g_now, _, _ = gravity.evaluate(x[0], x[2])
     load = -(accel_b[2] - x[L.BA][2]) / g_now
     qw, qx, qy, qz = x[L.QUAT]
     c21, c22 = 2.0 * (qy * qz + qw * qx), 1.0 - 2.0 * (qx * qx + qy * qy)
     cos_roll = c22 / math.sqrt(c21 * c21 + c22 * c22)
-    deviation = load - 1.0 / max(cos_roll, 0.2)
-    return abs(deviation) >= min_deviation and deviation * z_pa > 0.0
+    streak[1] += y_pa / (y_pa - z_pa) - 1.0
+    streak[2] += load * max(cos_roll, 0.5) - 1.0
+    if streak[3] >= 0.0:
+        streak[3] += 1.0
+
+
+def _gust_corroborates(streak: np.ndarray, min_deviation: float) -> bool:
+    """Does the lift say the airspeed changed the way the pitot says?
+
+    A gust that changes p_d at the same AoA changes the lift in proportion: the mean load
+    ratio n cos φ − 1 over the streak follows the mean pressure ratio p_d/p̂_d − 1 (same
+    sign, at least half its size, and at least min_deviation). A pitot that is wrong by a
+    factor leaves the lift where it was: its load ratio stays near 0.
+    """
+    n = max(streak[3], 1.0)
+    dp, dn = streak[1] / n, streak[2] / n
+    return abs(dn) >= min_deviation and dn * dp > 0.0 and abs(dn) >= 0.5 * abs(dp)
 
 
 def _reopen_wind(x: np.ndarray, p: np.ndarray, z_pa: float) -> np.ndarray:

@@ -1,7 +1,8 @@
-"""A healthy pitot in sharp gusts is not shut out (docs/estimator.md, "Faults and sensor
-health"): thermal_gust's two 6 m/s body-x gusts (400 s and 420 s) outrun the wind state;
-before the gust reopen, every pitot update was gated out for 2 s and the health monitor
-then blocked the pitot for 6-8 s."""
+"""A healthy pitot in sharp gusts is not shut out, a wrong one still is (docs/estimator.md,
+"Faults and sensor health"): thermal_gust's two 6 m/s body-x gusts (400 s and 420 s)
+outrun the wind state; before the gust reopen, every pitot update was gated out for 2 s
+and the health monitor then blocked the pitot for 6-8 s. A pitot that reads a factor off
+moves no lift and must still be blocked."""
 
 from __future__ import annotations
 
@@ -53,7 +54,7 @@ def test_gusts_reopen_the_wind_instead_of_blocking_the_pitot(gust_flight):
     assert np.any((reopened > 420.0) & (reopened < 426.0))
     assert len(result.fusion.health.event) == 0  # the healthy pitot is never blocked
     assert blocked_off.size > 0  # the situation the reopen is for
-    assert rms < rms_off
+    assert rms < 0.5 * rms_off  # the reopen at least halves the airspeed error
 
 
 def test_fast_loop_equals_reference_through_the_gusts(gust_flight):
@@ -62,3 +63,23 @@ def test_fast_loop_equals_reference_through_the_gusts(gust_flight):
     fast = run_filter(data, config)
     assert fast.backend == "fast" and "wind_reopened_gust" in set(ref.reset_reason)
     assert_equivalent(ref, fast)
+
+
+@pytest.mark.parametrize(("scenario", "factor"), [
+    ("cruise_turns.yaml", 1.3), ("cruise_turns.yaml", 0.7),
+    ("thermal_gust.yaml", 1.3), ("thermal_gust.yaml", 0.7),  # 130-190 s: circling at 40°
+])
+def test_a_pitot_reading_a_factor_off_is_blocked_not_taken_for_a_gust(scenario, factor):
+    from harness.estimation import sensor_data
+
+    _, streams, ekf = simulated_flight(scenario, 250.0)
+    dyn = streams.dynamic.copy()
+    window = (dyn["t"] >= 130.0) & (dyn["t"] < 190.0)
+    dyn.loc[window, "p_dynamic_pa"] *= factor
+    result = run_filter(sensor_data(dataclasses.replace(streams, dynamic=dyn)), ekf)
+    reopened = result.reset_t[result.reset_reason == "wind_reopened_gust"]
+    health = result.fusion.health
+    blocked = health.t[(health.event == "blocked") & (health.sensor == "dynamic")]
+    print(f"{scenario} x{factor}: reopened {np.round(reopened, 2)}, blocked {np.round(blocked, 2)}")
+    assert not np.any((reopened >= 130.0) & (reopened < 190.0))
+    assert np.any((blocked >= 130.0) & (blocked < 135.0))

@@ -142,7 +142,8 @@ def run_loop(cfg, imu_t, gyro, accel, x0, p0, step_t, step_src, step_cur, step_r
     skip_lift = 0
     ev = 0
     gps_fail_since = math.nan
-    dyn_fail_since = math.nan
+    streak = np.empty(4)  # filter.py's streak of gated-out pitot updates
+    _streak_reset(streak, math.nan)
     normal, g_const, tau, rotating = cfg.normal_gravity, cfg.g_const, cfg.tau, cfg.rotating
 
     for s_i in range(step_t.size):
@@ -261,18 +262,24 @@ def run_loop(cfg, imu_t, gyro, accel, x0, p0, step_t, step_src, step_cur, step_r
                         n_health += 1
                 # filter.py: a pitot gated out by a gust the wind state could not follow
                 if code == EV_DYNAMIC and cfg.lockout_s > 0.0:
-                    if fused or held:
-                        dyn_fail_since = math.nan
-                    elif not math.isfinite(dyn_fail_since):
-                        dyn_fail_since = te
-                    elif (te - dyn_fail_since >= cfg.lockout_s
-                          and _gust_reopen(x, p, accel[k, 2], z,
-                                           gravity(normal, g_const, x[0], x[2])[0],
-                                           cfg.gust_min_load_dev)):
-                        reset_t[n_reset] = te
-                        reset_code[n_reset] = WIND_REOPENED_GUST
-                        n_reset += 1
-                        dyn_fail_since = math.nan
+                    va0, va1, va2 = x[3] - x[10], x[4] - x[11], x[5] - x[12]
+                    tas_now = math.sqrt(va0 * va0 + va1 * va1 + va2 * va2)
+                    if fused or held or tas_now < cfg.min_tas:
+                        _streak_reset(streak, math.nan)
+                    else:
+                        if not math.isfinite(streak[0]):
+                            _streak_reset(streak, te)
+                        _streak_add(streak, x, accel[k, 2], y, z,
+                                    gravity(normal, g_const, x[0], x[2])[0])
+                        if te - streak[0] >= cfg.lockout_s and streak[3] >= 0.0:
+                            ok = _gust_corroborates(streak, cfg.gust_min_load_dev)
+                            streak[3] = -1.0  # decided once per streak
+                            if ok:
+                                _reopen_wind(x, p, z)
+                                reset_t[n_reset] = te
+                                reset_code[n_reset] = WIND_REOPENED_GUST
+                                n_reset += 1
+                                _streak_reset(streak, math.nan)
             if fused:
                 n_reset = _accept(x, p, x_new, p_new, te, reset_t, reset_code, n_reset)
             if code != cfg.constraint_stream or not (cfg.use_side or cfg.use_polar
@@ -381,15 +388,37 @@ def run_loop(cfg, imu_t, gyro, accel, x0, p0, step_t, step_src, step_cur, step_r
 
 
 @njit(**JIT)
-def _gust_reopen(x, p, accel_z, z, g_now, min_dev):
-    """filter._gust_corroborates, then filter._reopen_wind in place; True if reopened."""
+def _streak_reset(streak, t_start):
+    streak[0] = t_start
+    streak[1] = 0.0
+    streak[2] = 0.0
+    streak[3] = 0.0
+
+
+@njit(**JIT)
+def _streak_add(streak, x, accel_z, y, z, g_now):
+    """filter._streak_add."""
     load = -(accel_z - x[18]) / g_now
     qw, qx, qy, qz = x[6], x[7], x[8], x[9]
     c21, c22 = 2.0 * (qy * qz + qw * qx), 1.0 - 2.0 * (qx * qx + qy * qy)
     cos_roll = c22 / math.sqrt(c21 * c21 + c22 * c22)
-    deviation = load - 1.0 / max(cos_roll, 0.2)
-    if not (abs(deviation) >= min_dev and deviation * z > 0.0):
-        return False
+    streak[1] += y / (y - z) - 1.0
+    streak[2] += load * max(cos_roll, 0.5) - 1.0
+    if streak[3] >= 0.0:
+        streak[3] += 1.0
+
+
+@njit(**JIT)
+def _gust_corroborates(streak, min_dev):
+    """filter._gust_corroborates."""
+    n = max(streak[3], 1.0)
+    dp, dn = streak[1] / n, streak[2] / n
+    return abs(dn) >= min_dev and dn * dp > 0.0 and abs(dn) >= 0.5 * abs(dp)
+
+
+@njit(**JIT)
+def _reopen_wind(x, p, z):
+    """filter._reopen_wind, in place."""
     va0, va1, va2 = x[3] - x[10], x[4] - x[11], x[5] - x[12]
     tas = math.sqrt(va0 * va0 + va1 * va1 + va2 * va2)
     dv = z / (density(x[2]) * tas)
@@ -398,7 +427,6 @@ def _gust_reopen(x, p, accel_z, z, g_now, min_dev):
     for i in range(3):
         for j in range(3):
             p[9 + i, 9 + j] += w * (u[i] * u[j])
-    return True
 
 
 @njit(**JIT)
