@@ -194,6 +194,18 @@ def test_static_port_error_adds_the_offset_in_the_window(clean):
     assert_same_except(st, clean.static, rows)
 
 
+def test_pitot_scale_error_multiplies_the_dynamic_pressure_in_the_window(clean):
+    out = inject(clean, {"type": "pitot_scale_error", "start_s": 20, "end_s": 30,
+                         "scale": 0.7})
+    dyn = out.streams.dynamic
+    rows = window(clean.dynamic, 20, 30)
+    np.testing.assert_allclose(dyn["p_dynamic_pa"][rows], 0.7 * clean.dynamic["p_dynamic_pa"][rows],
+                               rtol=1e-12)
+    np.testing.assert_allclose(true_dynamic(dyn), true_dynamic(clean.dynamic), atol=1e-9)
+    assert out.affected == [int(rows.sum())] and rows.sum() > 0
+    assert_same_except(dyn, clean.dynamic, rows)
+
+
 def test_imu_dropout_drops_the_samples_in_the_window(clean):
     out = inject(clean, {"type": "imu_dropout", "start_s": 70, "end_s": 72.5})
     rows = window(clean.imu, 70, 72.5)

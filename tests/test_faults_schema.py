@@ -15,6 +15,7 @@ from harness.faults.schema import (
     GyroBiasStep,
     ImuDropout,
     PitotBlocked,
+    PitotScaleError,
     StaticPortError,
 )
 from harness.scenario.loader import parse_scenario
@@ -30,6 +31,7 @@ VALID = [
     {"type": "imu_dropout", "start_s": 100, "end_s": 101.5},
     {"type": "gyro_bias_step", "at_s": 200, "step_radps": [0, 0.001, 0]},
     {"type": "accel_bias_step", "start_s": 200, "end_s": 300, "step_mps2": [0.2, 0, 0]},
+    {"type": "pitot_scale_error", "start_s": 5, "end_s": 6, "scale": 0.7},
 ]
 
 
@@ -42,13 +44,13 @@ def test_every_fault_type_parses_with_its_window(scenario_dict):
     sc = parse_scenario(with_faults(scenario_dict, VALID), "s.yaml")
     kinds = [type(f) for f in sc.faults]
     assert kinds == [GpsOutage, GpsOutlier, GpsJump, GpsJump, PitotBlocked, PitotBlocked,
-                     StaticPortError, ImuDropout, GyroBiasStep, AccelBiasStep]
+                     StaticPortError, ImuDropout, GyroBiasStep, AccelBiasStep, PitotScaleError]
     assert sc.faults[0].window == (300.0, 320.0)
     assert sc.faults[2].window == (10.0, math.inf)
     assert sc.faults[8].window == (200.0, math.inf)
     assert sc.faults[9].window == (200.0, 300.0)
     assert [f.SENSOR for f in sc.faults] == ["gps"] * 4 + ["dynamic"] * 2 + ["static"] + \
-        ["imu"] * 3
+        ["imu"] * 3 + ["dynamic"]
     assert parse_scenario(with_faults(scenario_dict, []), "s.yaml").faults == []
 
 
@@ -90,6 +92,10 @@ BAD = [
      "faults[0].tau_s", "drain only"),
     ({"type": "static_port_error", "start_s": 1, "end_s": 2, "offset_pa": 0},
      "faults[0].offset_pa", "zero"),
+    ({"type": "pitot_scale_error", "start_s": 1, "end_s": 2, "scale": 1},
+     "faults[0].scale", "must not be 1"),
+    ({"type": "pitot_scale_error", "start_s": 1, "end_s": 2, "scale": 0},
+     "faults[0].scale", "greater than 0"),
     ({"type": "static_port_error", "start_s": 1, "end_s": 2, "offset_hpa": 3},
      "faults[0].", ""),
     ({"type": "gyro_bias_step", "at_s": 1, "step_radps": [0, 0, 3]}, "faults[0].step_radps",

@@ -11,9 +11,14 @@ import dataclasses
 import numpy as np
 import pytest
 from conftest import simulated_flight
+from pydantic import TypeAdapter
 from test_estimator_fast import assert_equivalent
 
 from estimator import run_filter
+from harness.faults import Fault
+from harness.faults.inject import apply_faults
+
+FAULTS = TypeAdapter(list[Fault])
 
 GUST_WINDOW_S = (398.0, 440.0)
 
@@ -73,10 +78,10 @@ def test_a_pitot_reading_a_factor_off_is_blocked_not_taken_for_a_gust(scenario, 
     from harness.estimation import sensor_data
 
     _, streams, ekf = simulated_flight(scenario, 250.0)
-    dyn = streams.dynamic.copy()
-    window = (dyn["t"] >= 130.0) & (dyn["t"] < 190.0)
-    dyn.loc[window, "p_dynamic_pa"] *= factor
-    result = run_filter(sensor_data(dataclasses.replace(streams, dynamic=dyn)), ekf)
+    fault = FAULTS.validate_python([{"type": "pitot_scale_error", "start_s": 130.0,
+                                     "end_s": 190.0, "scale": factor}])
+    faulted = apply_faults(streams, fault, np.random.SeedSequence(5)).streams
+    result = run_filter(sensor_data(faulted), ekf)
     reopened = result.reset_t[result.reset_reason == "wind_reopened_gust"]
     health = result.fusion.health
     blocked = health.t[(health.event == "blocked") & (health.sensor == "dynamic")]

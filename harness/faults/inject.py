@@ -24,6 +24,7 @@ from harness.faults.schema import (
     GyroBiasStep,
     ImuDropout,
     PitotBlocked,
+    PitotScaleError,
     StaticPortError,
 )
 from harness.sensors.earth import ned_to_geodetic_offsets
@@ -126,6 +127,16 @@ def _pitot_blocked(s: dict[str, pd.DataFrame], f: PitotBlocked, rng: np.random.G
     return int(rows.sum())
 
 
+def _pitot_scale(s: dict[str, pd.DataFrame], f: PitotScaleError,
+                 rng: np.random.Generator) -> int:
+    dyn = s["dynamic"]
+    rows = in_window(dyn["t"].to_numpy(), f.window)
+    extra = dyn.loc[rows, "p_dynamic_pa"] * (f.scale - 1.0)
+    for col in ("p_dynamic_pa", "p_dynamic_error_pa"):
+        dyn.loc[rows, col] = dyn.loc[rows, col] + extra
+    return int(rows.sum())
+
+
 def _static_port(s: dict[str, pd.DataFrame], f: StaticPortError, rng: np.random.Generator) -> int:
     st = s["static"]
     rows = in_window(st["t"].to_numpy(), f.window)
@@ -160,7 +171,8 @@ def _accel_step(s: dict[str, pd.DataFrame], f: AccelBiasStep, rng: np.random.Gen
 
 INJECTORS: dict[type, Callable[..., int]] = {
     GpsOutage: _gps_outage, GpsOutlier: _gps_outlier, GpsJump: _gps_jump,
-    PitotBlocked: _pitot_blocked, StaticPortError: _static_port, ImuDropout: _imu_dropout,
+    PitotBlocked: _pitot_blocked, PitotScaleError: _pitot_scale,
+    StaticPortError: _static_port, ImuDropout: _imu_dropout,
     GyroBiasStep: _gyro_step, AccelBiasStep: _accel_step,
 }
 

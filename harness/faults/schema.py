@@ -11,12 +11,32 @@ from __future__ import annotations
 import math
 from typing import Annotated, ClassVar, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator
+from pydantic import (
+    AfterValidator,
+    BaseModel,
+    ConfigDict,
+    Field,
+    ValidationInfo,
+    field_validator,
+)
 
 #: Latest time a fault may start or end, s (a day; no scenario flies longer).
 MAX_TIME_S = 86_400.0
 
 Time = Annotated[float, Field(ge=0.0, le=MAX_TIME_S)]
+
+
+def _excluding(bad: float, message: str) -> AfterValidator:
+    """A validator refusing one value (the one that would mean "no fault")."""
+
+    def check(v: float) -> float:
+        if v == bad:
+            raise ValueError(message)
+        return v
+
+    return AfterValidator(check)
+
+
 Vec3 = tuple[float, float, float]
 
 
@@ -146,19 +166,23 @@ class PitotBlocked(_WindowFault):
         return v
 
 
+class PitotScaleError(_WindowFault):
+    """The dynamic pressure multiplied by `scale` in the window: a partly obstructed or
+    mis-calibrated pitot that still moves with the airspeed (a gust does not look like
+    it to the lift; docs/estimator.md, "Faults and sensor health")."""
+
+    type: Literal["pitot_scale_error"]
+    scale: Annotated[float, Field(gt=0.0, le=5.0), _excluding(1.0, "must not be 1 (no error)")]
+    SENSOR: ClassVar[str] = "dynamic"
+
+
 class StaticPortError(_WindowFault):
     """A constant offset `offset_pa` on the static pressure in the window."""
 
     type: Literal["static_port_error"]
-    offset_pa: float = Field(ge=-20_000.0, le=20_000.0)
+    offset_pa: Annotated[float, Field(ge=-20_000.0, le=20_000.0),
+                         _excluding(0.0, "must not be zero")]
     SENSOR: ClassVar[str] = "static"
-
-    @field_validator("offset_pa")
-    @classmethod
-    def _nonzero(cls, v: float) -> float:
-        if v == 0.0:
-            raise ValueError("must not be zero")
-        return v
 
 
 class ImuDropout(_WindowFault):
@@ -194,14 +218,14 @@ class AccelBiasStep(_StepFault):
         return _nonzero_vector(v, 50.0, "m/s^2")
 
 
-FAULT_CLASSES = (GpsOutage, GpsOutlier, GpsJump, PitotBlocked, StaticPortError, ImuDropout,
-                 GyroBiasStep, AccelBiasStep)
+FAULT_CLASSES = (GpsOutage, GpsOutlier, GpsJump, PitotBlocked, PitotScaleError,
+                 StaticPortError, ImuDropout, GyroBiasStep, AccelBiasStep)
 #: The `type` tags (error messages drop them from key paths).
 FAULT_TYPES: frozenset[str] = frozenset(
     c.model_fields["type"].annotation.__args__[0] for c in FAULT_CLASSES)
 
 Fault = Annotated[
-    GpsOutage | GpsOutlier | GpsJump | PitotBlocked | StaticPortError | ImuDropout
-    | GyroBiasStep | AccelBiasStep,
+    GpsOutage | GpsOutlier | GpsJump | PitotBlocked | PitotScaleError | StaticPortError
+    | ImuDropout | GyroBiasStep | AccelBiasStep,
     Field(discriminator="type"),
 ]
