@@ -108,13 +108,18 @@ class _StepFault(_FaultBase):
         return (float(start), math.inf if self.end_s is None else self.end_s)
 
 
-def _nonzero_vector(v: Vec3, limit: float, unit: str) -> Vec3:
-    norm = math.sqrt(sum(c * c for c in v))
-    if norm == 0.0:
-        raise ValueError("must not be the zero vector")
-    if norm > limit:
-        raise ValueError(f"magnitude {norm:g} {unit} is above the limit of {limit:g} {unit}")
-    return v
+def _step_vector(limit: float, unit: str) -> AfterValidator:
+    """A validator for a fault's vector: not zero, magnitude at most `limit`."""
+
+    def check(v: Vec3) -> Vec3:
+        norm = math.sqrt(sum(c * c for c in v))
+        if norm == 0.0:
+            raise ValueError("must not be the zero vector")
+        if norm > limit:
+            raise ValueError(f"magnitude {norm:g} {unit} is above the limit of {limit:g} {unit}")
+        return v
+
+    return AfterValidator(check)
 
 
 class GpsOutage(_WindowFault):
@@ -137,13 +142,8 @@ class GpsJump(_StepFault):
     """A step of `offset_ned_m` in every fix from the start (to end_s if given)."""
 
     type: Literal["gps_jump"]
-    offset_ned_m: Vec3
+    offset_ned_m: Annotated[Vec3, _step_vector(10_000.0, "m")]
     SENSOR: ClassVar[str] = "gps"
-
-    @field_validator("offset_ned_m")
-    @classmethod
-    def _size(cls, v: Vec3) -> Vec3:
-        return _nonzero_vector(v, 10_000.0, "m")
 
 
 class PitotBlocked(_WindowFault):
@@ -196,26 +196,16 @@ class GyroBiasStep(_StepFault):
     """A step `step_radps` [x, y, z] added to the gyro bias."""
 
     type: Literal["gyro_bias_step"]
-    step_radps: Vec3
+    step_radps: Annotated[Vec3, _step_vector(1.0, "rad/s")]
     SENSOR: ClassVar[str] = "imu"
-
-    @field_validator("step_radps")
-    @classmethod
-    def _size(cls, v: Vec3) -> Vec3:
-        return _nonzero_vector(v, 1.0, "rad/s")
 
 
 class AccelBiasStep(_StepFault):
     """A step `step_mps2` [x, y, z] added to the accelerometer bias."""
 
     type: Literal["accel_bias_step"]
-    step_mps2: Vec3
+    step_mps2: Annotated[Vec3, _step_vector(50.0, "m/s^2")]
     SENSOR: ClassVar[str] = "imu"
-
-    @field_validator("step_mps2")
-    @classmethod
-    def _size(cls, v: Vec3) -> Vec3:
-        return _nonzero_vector(v, 50.0, "m/s^2")
 
 
 FAULT_CLASSES = (GpsOutage, GpsOutlier, GpsJump, PitotBlocked, PitotScaleError,
