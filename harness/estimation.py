@@ -44,6 +44,14 @@ def deep_merge(base: Mapping[str, Any], override: Mapping[str, Any]) -> dict[str
     return out
 
 
+def nested(path: list[str], value: Any) -> dict[str, Any]:
+    """{"a": {"b": value}} from ["a", "b"]: a dotted override path as a mapping to merge."""
+    out: Any = value
+    for part in reversed(path):
+        out = {part: out}
+    return out
+
+
 def aircraft_section(info: AircraftInfo) -> dict[str, Any]:
     return {field: info.constants[key] for key, field in AIRCRAFT_KEYS.items()
             if key in info.constants}

@@ -245,7 +245,7 @@ def _shift_time(log):
     (None, ["--set", "process.wind_density=true"], "wind_density: expected a number"),
     (None, ["--set", "aircraft.use_lift=1"], "use_lift: expected true or false"),
     (None, ["--set", "process.wind_density=inf"], "must be a finite number"),
-    (None, ["--set", "a.b.c=1", "--set", "a.b=2"], "'b' is a section, not a value"),
+    (None, ["--set", "a.b.c=1", "--set", "a.b=2"], "--set a.b: conflicts with --set a.b.c=1"),
     (None, ["--convert-only", "--set", "process.wind_density=1"], "not to --convert-only"),
 ])
 def test_cli_bad_input_gives_status_2_and_one_line(tmp_path, capsys, breaker, args, expected):

@@ -19,7 +19,7 @@ from harness.batch.gates import validate_batch_gates
 from harness.batch.schema import BatchEntry, BatchFile
 from harness.batch.seeding import flight_seed, run_seed
 from harness.errors import InputError
-from harness.estimation import deep_merge
+from harness.estimation import deep_merge, nested
 from harness.runner import prepare
 from harness.scenario.loader import parse_scenario, read_yaml, validation_message
 
@@ -95,13 +95,6 @@ def _fingerprint(data: Any) -> str:
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
-def _nested(path: list[str], value: Any) -> dict[str, Any]:
-    out: Any = value
-    for part in reversed(path):
-        out = {part: out}
-    return out
-
-
 def _value_text(value: Any) -> str:
     return json.dumps(value, separators=(",", ":")) if not isinstance(value, str) else value
 
@@ -125,7 +118,7 @@ def _expand(entry: BatchEntry, where: str, batch_dir: Path,
         label, sweep = base_label, None
         if entry.sweep is not None:
             section, *rest = entry.sweep.path.split(".")
-            merged[section] = deep_merge(merged.get(section) or {}, _nested(rest, value))
+            merged[section] = deep_merge(merged.get(section) or {}, nested(rest, value))
             label = f"{base_label}@{'.'.join(rest)}={_value_text(value)}"
             sweep = {"path": entry.sweep.path, "value": value}
         source = f"{where} ({label})"

@@ -23,7 +23,7 @@ from estimator import EkfConfig
 from harness.aircraft import AircraftInfo, load_aircraft
 from harness.config_files import read_yaml, validation_message
 from harness.errors import InputError
-from harness.estimation import aircraft_section, deep_merge, ekf_config
+from harness.estimation import aircraft_section, deep_merge, ekf_config, nested
 
 SETTINGS_FILE = "estimator.yaml"
 LIFT_KEYS = ("c_l0", "c_l_alpha_per_rad")
@@ -111,6 +111,7 @@ def parse_overrides(items: list[str]) -> dict[str, Any]:
     override (a top-level field needs no section: backend=reference). Unknown keys and
     values of the wrong type are caught by `replay_settings`, with the key's name."""
     out: dict[str, Any] = {}
+    given: dict[tuple[str, ...], str] = {}
     for item in items:
         key, sep, text = item.partition("=")
         parts = key.strip().split(".")
@@ -119,15 +120,13 @@ def parse_overrides(items: list[str]) -> dict[str, Any]:
         if not sep or not all(parts) or not text.strip():
             raise InputError(f"--set: expected SECTION.KEY=VALUE (e.g. "
                              f"process.wind_density=1.0), got '{item}'")
-        value = _scalar(key, text)
-        node = out
-        for part in parts[:-1]:
-            node = node.setdefault(part, {})
-            if not isinstance(node, dict):
-                raise InputError(f"--set {key}: '{part}' was already set to a value")
-        if isinstance(node.get(parts[-1]), dict):
-            raise InputError(f"--set {key}: '{parts[-1]}' is a section, not a value")
-        node[parts[-1]] = value
+        path = tuple(parts)
+        for other, earlier in given.items():  # one a section of the other
+            n = min(len(other), len(path))
+            if other[:n] == path[:n] and len(other) != len(path):
+                raise InputError(f"--set {key}: conflicts with --set {earlier}")
+        given[path] = item
+        out = deep_merge(out, nested(parts, _scalar(key, text)))
     return out
 
 
