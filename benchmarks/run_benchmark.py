@@ -92,19 +92,12 @@ def replay_speed(log_path: Path) -> dict | None:
     if not log_path.is_file():
         print(f"replay: {log_path} not present, skipped")
         return None
-    from harness.replay.convert import log_to_sensor_data
-    from harness.replay.crop import airborne_window, crop_log
-    from harness.replay.load import load_log
-    from harness.replay.run import prepare_start
+    from harness.replay.run import load_airborne, prepare_start
     from harness.replay.settings import replay_settings
-    from harness.replay.validate import clean_log
 
-    full, _ = clean_log(load_log(log_path, None, aircraft="thor"))
-    window, _ = clean_log(crop_log(full, *airborne_window(full)))
+    full, window = load_airborne(log_path, "thor")
     config, settings, _ = replay_settings("thor")
-    prepared = prepare_start(full, window, settings)
-    data = log_to_sensor_data(prepared.log, dynamic_offset_pa=prepared.dynamic_offset_pa,
-                              static_offset_pa=prepared.static_offset_pa)
+    data = prepare_start(full, window, settings).sensor_data()
     run_filter(data, config)  # warm-up: JIT compile or cache load
     fast, t_fast = timed(run_filter, data, config)
     _, t_ref = timed(run_filter, data, dataclasses.replace(config, backend="reference"))

@@ -549,19 +549,12 @@ def test_backend_choice_and_fallback(kinematic, monkeypatch):
 @pytest.mark.skipif(not FLIGHT75.is_file(), reason=f"real flight data not present: {FLIGHT75}")
 def test_fast_loop_equals_reference_on_thor_flight75_with_lift():
     """The real log with the lift model: fused, gate-rejected and skipped lift updates."""
-    from harness.replay.convert import log_to_sensor_data
-    from harness.replay.crop import airborne_window, crop_log
-    from harness.replay.load import load_log
-    from harness.replay.run import prepare_start
+    from harness.replay.run import load_airborne, prepare_start
     from harness.replay.settings import replay_settings
-    from harness.replay.validate import clean_log
 
-    full, _ = clean_log(load_log(FLIGHT75, None, aircraft="thor"))
-    window, _ = clean_log(crop_log(full, *airborne_window(full)))
+    full, window = load_airborne(FLIGHT75, "thor")
     config, settings, _ = replay_settings("thor", use_lift=True)
-    prepared = prepare_start(full, window, settings)
-    data = log_to_sensor_data(prepared.log, dynamic_offset_pa=prepared.dynamic_offset_pa,
-                              static_offset_pa=prepared.static_offset_pa)
+    data = prepare_start(full, window, settings).sensor_data()
     assert config.aircraft.use_lift and not unsupported(data, config)
     ref = run_filter(data, dataclasses.replace(config, backend="reference"))
     fast = run_filter(data, config)

@@ -11,12 +11,10 @@ from estimator import run_filter
 from harness.estimation import sensor_data
 from harness.replay.baseline import constant_wind_baseline
 from harness.replay.convert import log_to_sensor_data
-from harness.replay.crop import airborne_window, crop_log
 from harness.replay.evaluate import replay_metrics
 from harness.replay.folder import read_log_folder, write_log_folder
-from harness.replay.load import load_log
 from harness.replay.log import LogMetadata, RecordedLog
-from harness.replay.run import prepare_start, run_replay
+from harness.replay.run import baseline_metrics, load_airborne, prepare_start, run_replay
 from harness.replay.settings import replay_settings
 from harness.replay.validate import clean_log
 
@@ -26,10 +24,7 @@ needs_flight75 = pytest.mark.skipif(not FLIGHT75.is_file(), reason="flight 75 da
 
 @pytest.fixture(scope="module")
 def flight75():
-    full, _ = clean_log(load_log(FLIGHT75, None, aircraft="thor"))
-    air = airborne_window(full)
-    window, _ = clean_log(crop_log(full, *air))
-    return full, window
+    return load_airborne(FLIGHT75, "thor")
 
 
 def _replay(flight75, use_lift: bool):
@@ -56,13 +51,10 @@ def _naive_baseline(prepared) -> tuple[float, float]:
     log = prepared.log
     t0, t1 = log.time_span()
     base = constant_wind_baseline(log, t0, t1, prepared.dynamic_offset_pa)
-    keep = base.t >= t0 + SETTLE_S
-    t = base.t[keep]
-    pr = log.probe
-    d_aoa = base.aoa_rad[keep] - np.interp(t, pr["t"], pr["aoa_rad"])
-    d_ssa = base.ssa_rad[keep] - np.interp(t, pr["t"], pr["ssa_rad"])
-    print(f"baseline wind {np.round(base.wind_ned_mps, 2)} m/s")
-    return float(np.degrees(d_aoa.std())), float(np.degrees(d_ssa.std()))
+    stats = baseline_metrics(log, base, t0 + SETTLE_S)
+    print(f"baseline wind {np.round(base.wind_ned_mps, 2)} m/s; AoA diff std "
+          f"{stats['aoa']['std_deg']:.2f} deg, SSA diff std {stats['ssa']['std_deg']:.2f} deg")
+    return stats["aoa"]["std_deg"], stats["ssa"]["std_deg"]
 
 
 def _print(name: str, m: dict) -> None:
@@ -113,9 +105,8 @@ def _worst_rejected_fraction(rows, window_s: float) -> float:
 @needs_flight75
 def test_flight75_air_angles_against_the_probe_with_lift(with_lift):
     prepared, _, m = with_lift
-    base_aoa, base_ssa = _naive_baseline(prepared)
     _print("with lift", m)
-    print(f"naive baseline: AoA diff std {base_aoa:.2f} deg, SSA diff std {base_ssa:.2f} deg")
+    base_aoa, base_ssa = _naive_baseline(prepared)
     aoa, ssa = m["probe"]["aoa"]["std_deg"], m["probe"]["ssa"]["std_deg"]
     assert aoa <= 2.0 and aoa < base_aoa
     assert ssa <= 3.0 and ssa < base_ssa
@@ -125,16 +116,16 @@ def test_flight75_air_angles_against_the_probe_with_lift(with_lift):
 def test_flight75_air_angles_without_lift_reported(without_lift):
     """Without the lift model: SSA meets its target; AoA is reported (it does not: 7°)."""
     prepared, _, m = without_lift
-    base_aoa, base_ssa = _naive_baseline(prepared)
     _print("without lift", m)
-    print(f"naive baseline: AoA diff std {base_aoa:.2f} deg, SSA diff std {base_ssa:.2f} deg")
+    _, base_ssa = _naive_baseline(prepared)
     assert m["probe"]["ssa"]["std_deg"] <= 3.0 and m["probe"]["ssa"]["std_deg"] < base_ssa
 
 
 @needs_flight75
-def test_flight75_roll_pitch_against_onboard_ekf_with_lift(with_lift):
-    _, _, m = with_lift
-    _print("with lift", m)
+@pytest.mark.parametrize("variant", ["with_lift", "without_lift"])
+def test_flight75_roll_pitch_against_onboard_ekf(variant, request):
+    _, _, m = request.getfixturevalue(variant)
+    _print(variant, m)
     e = m["reference_nav"]
     assert e["roll"]["rmse_deg"] <= 1.5 and e["pitch"]["rmse_deg"] <= 1.5
 
@@ -148,14 +139,6 @@ def test_flight75_pitot_innovations_are_consistent(variant, request):
     nis = m["fusion"]["dynamic"]["nis_mean"]
     print(f"{variant}: dynamic-pressure NIS mean {nis:.2f}")
     assert 0.75 <= nis <= 1.25
-
-
-@needs_flight75
-def test_flight75_roll_pitch_against_onboard_ekf_without_lift(without_lift):
-    _, _, m = without_lift
-    _print("without lift", m)
-    e = m["reference_nav"]
-    assert e["roll"]["rmse_deg"] <= 1.5 and e["pitch"]["rmse_deg"] <= 1.5
 
 
 def test_simulated_cruise_turns_replay_equals_direct_run(tmp_path):

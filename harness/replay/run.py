@@ -7,13 +7,14 @@ from pathlib import Path
 
 import pandas as pd
 
-from estimator import EkfConfig, EstimateResult, run_filter
+from estimator import EkfConfig, EstimateResult, SensorData, run_filter
 from harness.errors import InputError
 from harness.estimation import estimates_frame, fusion_frame
 from harness.replay.baseline import constant_wind_baseline
 from harness.replay.convert import log_to_sensor_data
 from harness.replay.crop import airborne_window, crop_log
 from harness.replay.evaluate import DEFAULT_SETTLE_S, compare, replay_metrics
+from harness.replay.load import load_log
 from harness.replay.log import RecordedLog
 from harness.replay.settings import ReplaySettings
 from harness.replay.start import ground_zero, steady_start
@@ -31,12 +32,29 @@ class PreparedReplay:
     static_offset_pa: float = 0.0
     notes: list[str] = field(default_factory=list)
 
+    def sensor_data(self) -> SensorData:
+        """The estimator's input: the log with the pressure offsets subtracted."""
+        return log_to_sensor_data(self.log, dynamic_offset_pa=self.dynamic_offset_pa,
+                                  static_offset_pa=self.static_offset_pa)
+
 
 @dataclass
 class ReplayRun:
     result: EstimateResult
     estimates: pd.DataFrame
     fusion: pd.DataFrame
+
+
+def load_airborne(path: Path, aircraft: str, fmt: str | None = None
+                  ) -> tuple[RecordedLog, RecordedLog]:
+    """A log validated whole (the ground segment gives the zeros) and its airborne part,
+    as replay-log takes it without --from-s/--to-s."""
+    full, _ = clean_log(load_log(path, fmt, aircraft=aircraft))
+    air = airborne_window(full)
+    if air is None:
+        raise InputError(f"{path}: no airborne part (IAS never above 10 m/s)")
+    window, _ = clean_log(crop_log(full, *air))
+    return full, window
 
 
 def prepare_start(full: RecordedLog, window: RecordedLog, settings: ReplaySettings, *,
@@ -80,10 +98,8 @@ def prepare_start(full: RecordedLog, window: RecordedLog, settings: ReplaySettin
 
 def run_replay(prepared: PreparedReplay, config: EkfConfig) -> ReplayRun:
     """The EKF over the prepared log."""
-    data = log_to_sensor_data(prepared.log, dynamic_offset_pa=prepared.dynamic_offset_pa,
-                              static_offset_pa=prepared.static_offset_pa)
     try:
-        result = run_filter(data, config)
+        result = run_filter(prepared.sensor_data(), config)
     except ValueError as exc:
         raise InputError(f"estimator cannot start on this log: {exc}") from None
     return ReplayRun(result, estimates_frame(result), fusion_frame(result))
