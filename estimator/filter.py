@@ -257,9 +257,8 @@ def run_filter(data: SensorData, config: EkfConfig, *,
                                        else int(row[HS_REASON]))
                 # a pitot gated out by a gust the wind state could not follow: reopen it
                 if code == _EV_DYNAMIC and lockout_s > 0.0:
-                    va_now = x[L.VEL] - x[L.WIND]
-                    tas_now = math.sqrt(float(va_now @ va_now))
-                    if fused or held or tas_now < cv.min_tas_mps:
+                    if (fused or held  # the TAS only for the rare gated-out sample
+                            or np.linalg.norm(x[L.VEL] - x[L.WIND]) < cv.min_tas_mps):
                         streak[:] = (math.nan, 0.0, 0.0, 0.0)
                     else:
                         if not math.isfinite(streak[0]):
@@ -464,9 +463,8 @@ def _streak_add(streak: np.ndarray, x: np.ndarray, accel_b: np.ndarray, y_pa: fl
     (measured / predicted p_d) and the load ratio the accelerometer shows (n / 1/cos φ)."""
     g_now, _, _ = gravity.evaluate(x[0], x[2])
     load = -(accel_b[2] - x[L.BA][2]) / g_now
-    qw, qx, qy, qz = x[L.QUAT]
-    c21, c22 = 2.0 * (qy * qz + qw * qx), 1.0 - 2.0 * (qx * qx + qy * qy)
-    cos_roll = c22 / math.sqrt(c21 * c21 + c22 * c22)
+    c_nb = quat_to_dcm(x[L.QUAT])
+    cos_roll = c_nb[2, 2] / math.hypot(c_nb[2, 1], c_nb[2, 2])  # cos θ cos φ / cos θ
     streak[1] += y_pa / (y_pa - z_pa) - 1.0
     streak[2] += load * max(cos_roll, 0.5) - 1.0
     if streak[3] >= 0.0:

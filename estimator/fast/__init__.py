@@ -22,7 +22,7 @@ if TYPE_CHECKING:  # pragma: no cover
 # sha256 of the estimator/filter.py + health.py the compiled loop mirrors: any edit of the
 # reference loop or the health monitor switches the fast path off (and fails
 # tests/test_estimator_fast.py) until the compiled loop is brought level and this updated
-MIRRORED_FILTER_SHA256 = "1bee9eb69549e06e31fb1e10f3a2cb15c12f425df0e7da3b6bf53c78682b9957"
+MIRRORED_FILTER_SHA256 = "6442817b63ee4e3ff34113b907316759a82f4718e8db7e47318da02f826bd110"
 
 
 def filter_fingerprint() -> str:

@@ -262,15 +262,13 @@ def run_loop(cfg, imu_t, gyro, accel, x0, p0, step_t, step_src, step_cur, step_r
                         n_health += 1
                 # filter.py: a pitot gated out by a gust the wind state could not follow
                 if code == EV_DYNAMIC and cfg.lockout_s > 0.0:
-                    va0, va1, va2 = x[3] - x[10], x[4] - x[11], x[5] - x[12]
-                    tas_now = math.sqrt(va0 * va0 + va1 * va1 + va2 * va2)
-                    if fused or held or tas_now < cfg.min_tas:
+                    if fused or held or _tas_ned(x) < cfg.min_tas:
                         _streak_reset(streak, math.nan)
                     else:
                         if not math.isfinite(streak[0]):
                             _streak_reset(streak, te)
                         _streak_add(streak, x, accel[k, 2], y, z,
-                                    gravity(normal, g_const, x[0], x[2])[0])
+                                    gravity(normal, g_const, x[0], x[2])[0], c_chk)
                         if te - streak[0] >= cfg.lockout_s and streak[3] >= 0.0:
                             ok = _gust_corroborates(streak, cfg.gust_min_load_dev)
                             streak[3] = -1.0  # decided once per streak
@@ -396,12 +394,11 @@ def _streak_reset(streak, t_start):
 
 
 @njit(**JIT)
-def _streak_add(streak, x, accel_z, y, z, g_now):
-    """filter._streak_add."""
+def _streak_add(streak, x, accel_z, y, z, g_now, c):
+    """filter._streak_add; c is a 3x3 scratch for C_nb."""
     load = -(accel_z - x[18]) / g_now
-    qw, qx, qy, qz = x[6], x[7], x[8], x[9]
-    c21, c22 = 2.0 * (qy * qz + qw * qx), 1.0 - 2.0 * (qx * qx + qy * qy)
-    cos_roll = c22 / math.sqrt(c21 * c21 + c22 * c22)
+    dcm_into(x[6:10], c)
+    cos_roll = c[2, 2] / math.hypot(c[2, 1], c[2, 2])
     streak[1] += y / (y - z) - 1.0
     streak[2] += load * max(cos_roll, 0.5) - 1.0
     if streak[3] >= 0.0:
@@ -417,10 +414,16 @@ def _gust_corroborates(streak, min_dev):
 
 
 @njit(**JIT)
+def _tas_ned(x):
+    va0, va1, va2 = x[3] - x[10], x[4] - x[11], x[5] - x[12]
+    return math.sqrt(va0 * va0 + va1 * va1 + va2 * va2)
+
+
+@njit(**JIT)
 def _reopen_wind(x, p, z):
     """filter._reopen_wind, in place."""
     va0, va1, va2 = x[3] - x[10], x[4] - x[11], x[5] - x[12]
-    tas = math.sqrt(va0 * va0 + va1 * va1 + va2 * va2)
+    tas = _tas_ned(x)
     dv = z / (density(x[2]) * tas)
     u = (va0 / tas, va1 / tas, va2 / tas)
     w = dv * dv
